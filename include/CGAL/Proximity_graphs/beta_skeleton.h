@@ -1,0 +1,131 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PROXIMITY_GRAPHS_BETA_SKELETON_H
+#define CGAL_PROXIMITY_GRAPHS_BETA_SKELETON_H
+
+#include <CGAL/Proximity_graphs/internal/Graph_front_end.h>
+
+namespace CGAL {
+namespace Proximity_graphs {
+
+/*!
+\ingroup PkgProximityGraphsRef
+
+computes the lune-based β-skeleton of a 2D or 3D point set, for β ≥ 1.
+
+`pq` is an edge iff no other site lies in the intersection of the two balls of radius
+\f$ \beta |pq| / 2 \f$ centred at \f$ (1-\beta/2)p + (\beta/2)q \f$ and
+\f$ (1-\beta/2)q + (\beta/2)p \f$: strictly inside it (open policy, default) or inside or on its
+boundary (closed). β = 1 gives the Gabriel graph, β = 2 the relative neighbourhood graph, and a larger β
+gives a subgraph. β is used with the exact value of the number passed (the double 1.1 is not 11/10).
+
+Algorithm as `relative_neighborhood_graph()`; for β = 1 as `gabriel_graph()`.
+
+\throws Invalid_input if `beta` is not a finite number at least 1.
+
+Sites are the distinct points of the range (see `Duplicates_policy`); vertex `i` is the point at
+position `i` of `points`. Fewer than two sites give no edge.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+        `CGAL::Parallel_if_available_tag`; the parallel run gives the same output.
+\tparam FT a number type convertible to the traits' `FT`
+\tparam PointRange a model of `ConstRange` whose value type is the key type of the point map
+\tparam OutputIterator an output iterator accepting `std::pair<std::size_t, std::size_t>`
+
+\param points the input points
+\param beta the parameter β, at least 1
+\param out receives the edges `(i, j)`, `i < j`, in ascending order
+
+\param np optional named parameters among:
+\cgalNamedParamsBegin
+  \cgalParamNBegin{point_map}
+    \cgalParamDescription{a property map from the range's value type to the points}
+    \cgalParamType{a model of `ReadablePropertyMap` whose value type is `Point_2` or `Point_3`}
+    \cgalParamDefault{`CGAL::Identity_property_map`}
+  \cgalParamNEnd
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{the traits class}
+    \cgalParamType{a model of `ProximityGraphTraits_2` or `ProximityGraphTraits_3`}
+    \cgalParamDefault{`Proximity_graph_traits_2<K>` or `Proximity_graph_traits_3<K>`, `K` the kernel of the point type}
+  \cgalParamNEnd
+  \cgalParamNBegin{duplicates}
+    \cgalParamDescription{what to do with coincident points}
+    \cgalParamType{`Duplicates_policy`}
+    \cgalParamDefault{`Duplicates_policy::merge`}
+  \cgalParamNEnd
+  \cgalParamNBegin{duplicate_groups_output}
+    \cgalParamDescription{receives each group of coincident points as a sorted `std::vector<std::size_t>`}
+    \cgalParamType{an output iterator}
+    \cgalParamDefault{the groups are not reported}
+  \cgalParamNEnd
+  \cgalParamNBegin{neighborhood}
+    \cgalParamDescription{whether points on the boundary of the neighbourhood remove an edge}
+    \cgalParamType{`Neighborhood`}
+    \cgalParamDefault{`Neighborhood::open`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\returns the output iterator after the last edge
+\throws Invalid_input if a coordinate is not finite, or on duplicates with `Duplicates_policy::reject`
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class FT, class OutputIterator,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+OutputIterator beta_skeleton(const PointRange& points, const FT& beta, OutputIterator out,
+          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return internal::graph_of_points<ConcurrencyTag>(points, internal::Graph_kind::lune,
+                                                   beta, out, np);
+}
+
+/*!
+\ingroup PkgProximityGraphsRef
+
+computes the lune-based β-skeleton of a 2D or 3D point set, for β ≥ 1 and returns it as an `Edge_list` (edges and duplicate groups).
+The parameters are those of `beta_skeleton()`.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class FT,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Edge_list make_beta_skeleton(const PointRange& points, const FT& beta, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Graph_kind::lune,
+                                                       beta, np);
+}
+
+/*!
+\ingroup PkgProximityGraphsRef
+
+computes the same graph on an existing `CGAL::Delaunay_triangulation_2` or `_3` instead of
+building one. Its vertex base must store a `std::size_t` info (for example
+`CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K>`): the infos are the indices the edges
+are reported with. Points the triangulation merged as duplicates are simply absent.
+The named parameters `geom_traits` and `neighborhood` apply.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, class OutputIterator,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+OutputIterator beta_skeleton(const CGAL::Delaunay_triangulation_2<Traits, Tds>& triangulation, double beta, OutputIterator out,
+          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::lune,
+                                                          beta, out, np);
+}
+
+/// \ingroup PkgProximityGraphsRef
+/// The same as the previous function, for a `CGAL::Delaunay_triangulation_3`.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, class Location_policy,
+          class OutputIterator, class NamedParameters = CGAL::parameters::Default_named_parameters>
+OutputIterator beta_skeleton(const CGAL::Delaunay_triangulation_3<Traits, Tds, Location_policy>& triangulation,
+          double beta, OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::lune,
+                                                          beta, out, np);
+}
+
+} // namespace Proximity_graphs
+} // namespace CGAL
+
+#endif // CGAL_PROXIMITY_GRAPHS_BETA_SKELETON_H

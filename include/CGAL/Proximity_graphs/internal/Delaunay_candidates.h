@@ -1,0 +1,329 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_DELAUNAY_CANDIDATES_H
+#define CGAL_PROXIMITY_GRAPHS_INTERNAL_DELAUNAY_CANDIDATES_H
+
+#include <CGAL/Proximity_graphs/internal/Dimension_tools.h>
+#include <CGAL/Proximity_graphs/internal/Exact_tests.h>
+#include <CGAL/Proximity_graphs/internal/Union_find.h>
+#include <CGAL/Proximity_graphs/internal/parallel.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Proximity_graphs {
+namespace internal {
+
+// Bits of `Delaunay_candidates::flags`: which ring test removed the edge.
+enum Ring_flag : std::uint8_t { killed_by_ball = 1, killed_by_lune = 2 };
+
+// The edges of a Delaunay triangulation, on local ids, as adjacency lists (only neighbours with a
+// larger id), with the result of the ring tests, plus the co-spherical groups of cells.
+//
+// Ring tests. In a full-dimensional triangulation every cell incident to edge pq has its other
+// vertices tested against the diametral ball (and, if asked, the β-lune) of pq. For the ball this
+// is exact: pq is a Gabriel edge iff its midpoint lies in the closed Voronoi face of p and q, and
+// that face is cut out of the bisector by the ring vertices alone, for the open and the closed
+// ball. For the lune it only *removes* edges (a witness is a witness); an edge that survives must
+// still be confirmed by a search over all points, since the lune reaches beyond the ring.
+template <class GT, int D>
+struct Delaunay_candidates
+{
+  typedef Dimension_tools<GT, D> Tools;
+  typedef typename Tools::Point Point;
+  typedef typename Tools::Triangulation Triangulation;
+
+  bool full_dimensional = false;
+  std::vector<std::size_t> offsets{0}; // neighbours of i: neighbors[offsets[i] .. offsets[i+1])
+  std::vector<Local_id> neighbors;
+  std::vector<std::uint8_t> flags;
+  // Vertex sets (sorted) of the Delaunay cells made of more than one triangulation cell, i.e. of
+  // groups of adjacent cells with one common empty circumsphere.
+  std::vector<std::vector<Local_id>> cospherical_groups;
+
+  std::size_t number_of_edges() const { return neighbors.size(); }
+
+  template <class F> // f(i, j, flags) for every edge, i < j
+  void for_each_edge(const F& f) const
+  {
+    for(std::size_t i = 0; i + 1 < offsets.size(); ++i)
+      for(std::size_t k = offsets[i]; k < offsets[i + 1]; ++k)
+        f(Local_id(i), neighbors[k], flags[k]);
+  }
+};
+
+// Builds the triangulation of the sites, inserting them in their (Hilbert) order with the
+// previous vertex as hint, and stores the local id as vertex info.
+template <class GT, int D>
+void triangulate(const std::vector<typename Dimension_tools<GT, D>::Point>& points,
+                 typename Dimension_tools<GT, D>::Triangulation& dt)
+{
+  typename Dimension_tools<GT, D>::Triangulation::Vertex_handle hint;
+  for(std::size_t i = 0; i < points.size(); ++i) {
+    if constexpr(D == 2) {
+      typename Dimension_tools<GT, D>::Cell_handle face;
+      if(hint != nullptr) face = hint->face();
+      hint = dt.insert(points[i], face);
+    } else
+      hint = dt.insert(points[i], hint);
+    hint->info() = Local_id(i);
+  }
+}
+
+template <class Tr, int D> struct Cell_handle_of { typedef typename Tr::Cell_handle type; };
+template <class Tr> struct Cell_handle_of<Tr, 2> { typedef typename Tr::Face_handle type; };
+
+// `Triangulation`: a Delaunay triangulation of `GT`'s points whose vertex infos are ids.
+template <class ConcurrencyTag, class GT, int D,
+          class Triangulation = typename Dimension_tools<GT, D>::Triangulation>
+class Delaunay_candidate_builder
+{
+  typedef Dimension_tools<GT, D> Tools;
+  typedef typename Tools::Point Point;
+
+public:
+  // `points[id]` is the point of the vertex whose info is `id`; `number_of_ids` bounds the infos.
+  // `ball` / `lune`: ring tests to run (nullptr: none). `groups`: collect co-spherical groups.
+  Delaunay_candidate_builder(const GT& gt, const Triangulation& dt, const std::vector<Point>& points,
+                             const Exact_tests<GT, D>* ball, const Exact_tests<GT, D>* lune, bool groups)
+    : gt_(gt), dt_(dt), points_(points), ball_(ball), lune_(lune), groups_(groups) {}
+
+  Delaunay_candidates<GT, D> build() const
+  {
+    Delaunay_candidates<GT, D> result;
+    const std::size_t m = points_.size();
+    if(dt_.dimension() == D) {
+      result.full_dimensional = true;
+      full_dimensional_edges(result, m);
+      if(groups_) cospherical_cells(result);
+    } else if(dt_.dimension() >= 1) {
+      degenerate_edges(result, m);
+      if constexpr(D == 3)
+        if(groups_ && dt_.dimension() == 2) cocircular_facets(result);
+    } else {
+      result.offsets.assign(m + 1, 0);
+    }
+    return result;
+  }
+
+private:
+  typedef typename Cell_handle_of<Triangulation, D>::type Cell; // a face in 2D
+
+  static std::uint32_t id_of(const Cell& c, int i) { return std::uint32_t(c->vertex(i)->info()); }
+
+  std::uint8_t ring_flags(const std::uint32_t* ids, int a, int b) const
+  {
+    std::uint8_t f = 0;
+    const Point& p = points_[ids[a]];
+    const Point& q = points_[ids[b]];
+    for(int k = 0; k <= D; ++k) {
+      if(k == a || k == b) continue;
+      const Point& v = points_[ids[k]];
+      if(ball_ != nullptr && !(f & killed_by_ball) && ball_->kills_gabriel(p, q, v)) f |= killed_by_ball;
+      if(lune_ != nullptr && !(f & killed_by_lune) && lune_->kills_lune(p, q, v)) f |= killed_by_lune;
+    }
+    return f;
+  }
+
+  template <class Cells>
+  void collect_finite_cells(Cells& cells) const
+  {
+    if constexpr(D == 2) {
+      cells.reserve(dt_.number_of_faces());
+      for(auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f) cells.push_back(f);
+    } else {
+      cells.reserve(dt_.number_of_finite_cells());
+      for(auto c = dt_.finite_cells_begin(); c != dt_.finite_cells_end(); ++c) cells.push_back(c);
+    }
+  }
+
+  // Every edge appears once per incident cell: count, fill, then sort and merge per vertex.
+  void full_dimensional_edges(Delaunay_candidates<GT, D>& result, std::size_t m) const
+  {
+    std::vector<Cell> cells;
+    collect_finite_cells(cells);
+
+    std::vector<std::size_t> start(m + 1, 0);
+    for(const Cell& c : cells)
+      for(int a = 0; a <= D; ++a)
+        for(int b = a + 1; b <= D; ++b)
+          ++start[(std::min)(id_of(c, a), id_of(c, b)) + 1];
+    for(std::size_t i = 0; i < m; ++i) start[i + 1] += start[i];
+
+    // entry = (larger id << 2) | ring flags
+    std::vector<std::uint32_t> entries(start[m]);
+    std::unique_ptr<std::atomic<std::size_t>[]> cursor(new std::atomic<std::size_t>[m]);
+    for(std::size_t i = 0; i < m; ++i) cursor[i].store(start[i], std::memory_order_relaxed);
+
+    for_each_chunk<ConcurrencyTag>(cells.size(), [&](std::size_t begin, std::size_t end) {
+      std::uint32_t ids[D + 1];
+      for(std::size_t k = begin; k < end; ++k) {
+        for(int i = 0; i <= D; ++i) ids[i] = id_of(cells[k], i);
+        for(int a = 0; a <= D; ++a)
+          for(int b = a + 1; b <= D; ++b) {
+            const std::uint8_t f = ring_flags(ids, a, b);
+            const std::uint32_t lo = (std::min)(ids[a], ids[b]), hi = (std::max)(ids[a], ids[b]);
+            entries[cursor[lo].fetch_add(1, std::memory_order_relaxed)] = (hi << 2) | f;
+          }
+      }
+    });
+
+    // Merge the copies of each edge: an edge is removed if any of its cells removed it.
+    std::vector<std::size_t> kept(m, 0);
+    for_each_chunk<ConcurrencyTag>(m, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t i = begin; i < end; ++i) {
+        std::uint32_t* first = entries.data() + start[i];
+        std::uint32_t* last = entries.data() + start[i + 1];
+        std::sort(first, last);
+        std::uint32_t* out = first;
+        for(std::uint32_t* it = first; it != last;) {
+          std::uint32_t merged = *it;
+          const std::uint32_t key = *it >> 2;
+          for(++it; it != last && (*it >> 2) == key; ++it) merged |= *it;
+          *out++ = merged;
+        }
+        kept[i] = std::size_t(out - first);
+      }
+    });
+
+    result.offsets.assign(m + 1, 0);
+    for(std::size_t i = 0; i < m; ++i) result.offsets[i + 1] = result.offsets[i] + kept[i];
+    result.neighbors.resize(result.offsets[m]);
+    result.flags.resize(result.offsets[m]);
+    for_each_chunk<ConcurrencyTag>(m, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t i = begin; i < end; ++i)
+        for(std::size_t k = 0; k < kept[i]; ++k) {
+          const std::uint32_t e = entries[start[i] + k];
+          result.neighbors[result.offsets[i] + k] = e >> 2;
+          result.flags[result.offsets[i] + k] = std::uint8_t(e & 3);
+        }
+    });
+  }
+
+  // Lower-dimensional triangulations (collinear input, coplanar input in 3D): the edges only;
+  // no ring shortcut applies, the callers confirm every candidate.
+  void degenerate_edges(Delaunay_candidates<GT, D>& result, std::size_t m) const
+  {
+    std::vector<std::vector<Local_id>> adjacency(m);
+    for(auto e = dt_.finite_edges_begin(); e != dt_.finite_edges_end(); ++e) {
+      Local_id a, b;
+      if constexpr(D == 2) {
+        a = Local_id(e->first->vertex(Triangulation::cw(e->second))->info());
+        b = Local_id(e->first->vertex(Triangulation::ccw(e->second))->info());
+      } else {
+        a = Local_id(e->first->vertex(e->second)->info());
+        b = Local_id(e->first->vertex(e->third)->info());
+      }
+      adjacency[(std::min)(a, b)].push_back((std::max)(a, b));
+    }
+    result.offsets.assign(m + 1, 0);
+    for(std::size_t i = 0; i < m; ++i) {
+      std::sort(adjacency[i].begin(), adjacency[i].end());
+      result.offsets[i + 1] = result.offsets[i] + adjacency[i].size();
+      result.neighbors.insert(result.neighbors.end(), adjacency[i].begin(), adjacency[i].end());
+    }
+    result.flags.assign(result.neighbors.size(), 0);
+  }
+
+  // Groups adjacent cells whose circumspheres coincide (the opposite vertex of the neighbour lies
+  // on the sphere of the cell): each group is one cell of the Delaunay subdivision.
+  void cospherical_cells(Delaunay_candidates<GT, D>& result) const
+  {
+    std::vector<std::pair<Cell, Cell>> same_sphere;
+    for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c) {
+      const Cell ch = c;
+      for(int i = 0; i <= D; ++i) {
+        const Cell n = ch->neighbor(i);
+        if(dt_.is_infinite(n) || !(ch < n)) continue;
+        const Point& s = n->vertex(n->index(ch))->point();
+        bool on_sphere;
+        if constexpr(D == 2)
+          on_sphere = Tools::cocircular(gt_, ch->vertex(0)->point(), ch->vertex(1)->point(),
+                                        ch->vertex(2)->point(), s);
+        else
+          on_sphere = Tools::cospherical(gt_, ch->vertex(0)->point(), ch->vertex(1)->point(),
+                                         ch->vertex(2)->point(), ch->vertex(3)->point(), s);
+        if(on_sphere) same_sphere.emplace_back(ch, n);
+      }
+    }
+    groups_from_pairs(same_sphere, D + 1, result);
+  }
+
+  // The same for a 3D triangulation of coplanar points, whose cells are triangles.
+  void cocircular_facets(Delaunay_candidates<GT, D>& result) const
+  {
+    std::vector<std::pair<Cell, Cell>> same_circle;
+    for(auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f) {
+      const Cell ch = f->first;
+      for(int i = 0; i < 3; ++i) {
+        const Cell n = ch->neighbor(i);
+        if(dt_.is_infinite(n) || !(ch < n)) continue;
+        const Point& s = n->vertex(n->index(ch))->point();
+        if(Tools::coplanar_cocircular(gt_, ch->vertex(0)->point(), ch->vertex(1)->point(),
+                                      ch->vertex(2)->point(), s))
+          same_circle.emplace_back(ch, n);
+      }
+    }
+    groups_from_pairs(same_circle, 3, result);
+  }
+
+  void groups_from_pairs(const std::vector<std::pair<Cell, Cell>>& pairs, int vertices_per_cell,
+                         Delaunay_candidates<GT, D>& result) const
+  {
+    if(pairs.empty()) return;
+    std::map<Cell, std::size_t> index;
+    std::vector<Cell> cells;
+    auto id = [&](const Cell& c) {
+      auto it = index.emplace(c, cells.size());
+      if(it.second) cells.push_back(c);
+      return it.first->second;
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> links;
+    for(const auto& p : pairs) links.emplace_back(id(p.first), id(p.second));
+    Union_find uf(cells.size());
+    for(const auto& l : links) uf.unite(l.first, l.second);
+    std::map<std::size_t, std::vector<Local_id>> groups;
+    for(std::size_t k = 0; k < cells.size(); ++k) {
+      auto& g = groups[uf.find(k)];
+      for(int i = 0; i < vertices_per_cell; ++i) g.push_back(Local_id(cells[k]->vertex(i)->info()));
+    }
+    for(auto& g : groups) {
+      std::sort(g.second.begin(), g.second.end());
+      g.second.erase(std::unique(g.second.begin(), g.second.end()), g.second.end());
+      result.cospherical_groups.push_back(std::move(g.second));
+    }
+  }
+
+  auto finite_cells_begin() const
+  {
+    if constexpr(D == 2) return dt_.finite_faces_begin(); else return dt_.finite_cells_begin();
+  }
+  auto finite_cells_end() const
+  {
+    if constexpr(D == 2) return dt_.finite_faces_end(); else return dt_.finite_cells_end();
+  }
+
+  const GT& gt_;
+  const Triangulation& dt_;
+  const std::vector<Point>& points_;
+  const Exact_tests<GT, D>* ball_;
+  const Exact_tests<GT, D>* lune_;
+  bool groups_;
+};
+
+} // namespace internal
+} // namespace Proximity_graphs
+} // namespace CGAL
+
+#endif // CGAL_PROXIMITY_GRAPHS_INTERNAL_DELAUNAY_CANDIDATES_H

@@ -1,0 +1,182 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_GRAPH_FRONT_END_H
+#define CGAL_PROXIMITY_GRAPHS_INTERNAL_GRAPH_FRONT_END_H
+
+#include <CGAL/Proximity_graphs/Edge_list.h>
+#include <CGAL/Proximity_graphs/Invalid_input.h>
+#include <CGAL/Proximity_graphs/Proximity_graph_traits_2.h>
+#include <CGAL/Proximity_graphs/Proximity_graph_traits_3.h>
+#include <CGAL/Proximity_graphs/parameters.h>
+#include <CGAL/Proximity_graphs/internal/Graph_builder.h>
+#include <CGAL/Proximity_graphs/internal/Site_set.h>
+
+#include <CGAL/Dimension.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/iterator.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <iterator>
+#include <numeric>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Proximity_graphs {
+namespace internal {
+
+enum class Graph_kind { triangulation_edges, delaunay, gabriel, lune, minimum_spanning_tree };
+
+// Types deduced from a point range and its named parameters: point map (default identity),
+// point type, its dimension, and the traits (default `Proximity_graph_traits_2/3` of the kernel).
+template <class PointRange, class NP>
+struct Point_range_helper
+{
+  typedef typename std::iterator_traits<typename PointRange::const_iterator>::value_type Value_type;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::point_t, NP, CGAL::Identity_property_map<Value_type>>::type Point_map;
+  typedef typename boost::property_traits<Point_map>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  static constexpr int dimension = CGAL::Ambient_dimension<Point, Kernel>::value;
+  static_assert(dimension == 2 || dimension == 3,
+                "the triangulation-based graphs take 2D or 3D points");
+  typedef std::conditional_t<dimension == 2, Proximity_graph_traits_2<Kernel>, Proximity_graph_traits_3<Kernel>>
+    Default_traits;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<
+    CGAL::internal_np::geom_traits_t, NP, Default_traits>::type Geom_traits;
+
+  static Point_map point_map(const NP& np)
+  {
+    return parameters::choose_parameter<Point_map>(parameters::get_parameter(np, CGAL::internal_np::point_map));
+  }
+  static Geom_traits geom_traits(const NP& np)
+  {
+    return parameters::choose_parameter<Geom_traits>(parameters::get_parameter(np, CGAL::internal_np::geom_traits));
+  }
+};
+
+template <class NP>
+Neighborhood neighborhood_of(const NP& np)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::neighborhood), Neighborhood::open);
+}
+
+template <class FT>
+void check_beta(const FT& beta)
+{
+  if(!CGAL::is_finite(beta) || !(beta >= FT(1)))
+    throw Invalid_input("beta must be a finite number at least 1");
+}
+
+template <class ConcurrencyTag, class GT, int D, class Triangulation>
+std::vector<Edge> run_graph(const Graph_builder<ConcurrencyTag, GT, D, Triangulation>& builder,
+                            Graph_kind kind, Neighborhood policy, const typename GT::FT& beta)
+{
+  switch(kind) {
+  case Graph_kind::triangulation_edges: return builder.triangulation_edges();
+  case Graph_kind::delaunay: return builder.delaunay_graph();
+  case Graph_kind::gabriel: return builder.gabriel(policy);
+  case Graph_kind::lune:
+    // β = 1 is the Gabriel graph, including its co-spherical candidates under the open policy.
+    return beta == typename GT::FT(1) ? builder.gabriel(policy) : builder.lune_graph(beta, policy);
+  case Graph_kind::minimum_spanning_tree: return builder.minimum_spanning_tree();
+  }
+  return {};
+}
+
+// The whole pipeline on a point range: sites, triangulation, graph; writes the edges to `out` and
+// the duplicate groups to the `duplicate_groups_output` parameter.
+template <class ConcurrencyTag, class PointRange, class OutputIterator, class NP>
+OutputIterator graph_of_points(const PointRange& range, Graph_kind kind,
+                               const typename Point_range_helper<PointRange, NP>::Geom_traits::FT& beta,
+                               OutputIterator out, const NP& np)
+{
+  typedef Point_range_helper<PointRange, NP> Helper;
+  typedef typename Helper::Geom_traits GT;
+  constexpr int D = Helper::dimension;
+
+  if(kind == Graph_kind::lune) check_beta(beta);
+  const GT gt = Helper::geom_traits(np);
+  const Duplicates_policy duplicates =
+    parameters::choose_parameter(parameters::get_parameter(np, internal_np::duplicates_policy),
+                                 Duplicates_policy::merge);
+  const Site_set<GT, D> sites = make_site_set<GT, D>(range, Helper::point_map(np), gt, duplicates);
+
+  auto groups_out = parameters::choose_parameter<CGAL::Emptyset_iterator>(
+    parameters::get_parameter(np, internal_np::duplicate_groups_output));
+  for(const auto& g : sites.duplicate_groups) *groups_out++ = g;
+
+  typename Dimension_tools<GT, D>::Triangulation dt(gt);
+  triangulate<GT, D>(sites.points, dt);
+  std::vector<Local_id> ids(sites.size());
+  std::iota(ids.begin(), ids.end(), Local_id(0)); // already in Hilbert order
+  const Graph_builder<ConcurrencyTag, GT, D> builder(gt, dt, sites.points, sites.input_index, ids);
+  for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), beta)) *out++ = e;
+  return out;
+}
+
+// The same on an existing triangulation whose vertex infos are the indices to report.
+template <class ConcurrencyTag, class Triangulation, class OutputIterator, class NP>
+OutputIterator graph_of_triangulation(const Triangulation& dt, Graph_kind kind, double beta,
+                                      OutputIterator out, const NP& np)
+{
+  typedef typename Triangulation::Point Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  constexpr int D = CGAL::Ambient_dimension<Point, Kernel>::value;
+  typedef std::conditional_t<D == 2, Proximity_graph_traits_2<Kernel>, Proximity_graph_traits_3<Kernel>> Default_traits;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t, NP,
+                                                             Default_traits>::type GT;
+  if(kind == Graph_kind::lune) check_beta(beta);
+  const GT gt = parameters::choose_parameter<GT>(parameters::get_parameter(np, CGAL::internal_np::geom_traits));
+
+  std::size_t size = 0;
+  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+    if(v->info() >= std::size_t((std::numeric_limits<Local_id>::max)()) / 4)
+      throw Invalid_input("vertex info " + std::to_string(v->info()) + " is too large an index");
+    size = (std::max)(size, std::size_t(v->info()) + 1);
+  }
+  std::vector<Point> points(size);
+  std::vector<std::size_t> input_index(size);
+  std::iota(input_index.begin(), input_index.end(), std::size_t(0));
+  std::vector<Local_id> ids;
+  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+    points[v->info()] = v->point();
+    ids.push_back(Local_id(v->info()));
+  }
+  Dimension_tools<GT, D>::hilbert_sort(gt, ids, points);
+  const Graph_builder<ConcurrencyTag, GT, D, Triangulation> builder(gt, dt, points, input_index, ids);
+  for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), typename GT::FT(beta))) *out++ = e;
+  return out;
+}
+
+// A chain of named parameters as the package's chain type, so that package options can be added.
+template <class T, class Tag, class Base>
+Named_parameters<T, Tag, Base> extend(const CGAL::Named_function_parameters<T, Tag, Base>& np) { return np; }
+
+// `make_*()`: the graph as an `Edge_list`.
+template <class ConcurrencyTag, class PointRange, class NP>
+Edge_list edge_list_of_points(const PointRange& range, Graph_kind kind,
+                              const typename Point_range_helper<PointRange, NP>::Geom_traits::FT& beta,
+                              const NP& np)
+{
+  Edge_list result;
+  result.number_of_points = std::size_t(std::distance(range.begin(), range.end()));
+  graph_of_points<ConcurrencyTag>(range, kind, beta, std::back_inserter(result.edges),
+                                  extend(np).duplicate_groups_output(std::back_inserter(result.duplicate_groups)));
+  return result;
+}
+
+} // namespace internal
+} // namespace Proximity_graphs
+} // namespace CGAL
+
+#endif // CGAL_PROXIMITY_GRAPHS_INTERNAL_GRAPH_FRONT_END_H

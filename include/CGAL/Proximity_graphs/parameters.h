@@ -1,0 +1,88 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PROXIMITY_GRAPHS_PARAMETERS_H
+#define CGAL_PROXIMITY_GRAPHS_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Proximity_graphs/Duplicates_policy.h>
+#include <CGAL/Proximity_graphs/Neighborhood.h>
+
+namespace CGAL {
+namespace Proximity_graphs {
+
+namespace internal_np {
+enum neighborhood_t { neighborhood };
+enum duplicates_policy_t { duplicates_policy };
+enum duplicate_groups_output_t { duplicate_groups_output };
+} // namespace internal_np
+
+/*!
+\ingroup PkgProximityGraphsRef
+
+A named-parameter chain that starts with options of this package. It is a
+`CGAL::Named_function_parameters`, so it can be passed wherever \cgal expects one and can be
+continued with \cgal's own options (`.point_map(pm)`, `.geom_traits(gt)`, ...). \cgal's members
+return \cgal's chain type, so the options of this package come first in a chain.
+*/
+template <class T, class Tag, class Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  /// the \cgal chain type this class extends
+  using Cgal_chain = CGAL::Named_function_parameters<T, Tag, Base>;
+  using Cgal_chain::Cgal_chain;
+  Named_parameters(const Cgal_chain& c) : Cgal_chain(c) {}
+
+  /// adds the neighbourhood policy of lune and ball graphs (default `Neighborhood::open`)
+  Named_parameters<Neighborhood, internal_np::neighborhood_t, Cgal_chain>
+  neighborhood(Neighborhood n) const { return {n, *this}; }
+
+  /// adds the handling of coincident points (default `Duplicates_policy::merge`)
+  Named_parameters<Duplicates_policy, internal_np::duplicates_policy_t, Cgal_chain>
+  duplicates(Duplicates_policy d) const { return {d, *this}; }
+
+  /// adds an output iterator that receives one `std::vector<std::size_t>` per group of coincident points
+  template <class OutputIterator>
+  Named_parameters<OutputIterator, internal_np::duplicate_groups_output_t, Cgal_chain>
+  duplicate_groups_output(OutputIterator out) const { return {out, *this}; }
+};
+
+/// Named parameters of the package; all of \cgal's named parameters are available here too.
+namespace parameters {
+
+using namespace CGAL::parameters;
+
+/*!
+\ingroup PkgProximityGraphsRef
+Neighbourhood policy of the Gabriel graph, the relative neighbourhood graph and the β-skeleton.
+Default: `Neighborhood::open`.
+*/
+inline Named_parameters<Neighborhood, internal_np::neighborhood_t>
+neighborhood(Neighborhood n) { return Named_parameters<Neighborhood, internal_np::neighborhood_t>(n); }
+
+/*!
+\ingroup PkgProximityGraphsRef
+Handling of coincident input points. Default: `Duplicates_policy::merge`.
+*/
+inline Named_parameters<Duplicates_policy, internal_np::duplicates_policy_t>
+duplicates(Duplicates_policy d) { return Named_parameters<Duplicates_policy, internal_np::duplicates_policy_t>(d); }
+
+/*!
+\ingroup PkgProximityGraphsRef
+An output iterator that receives, as `std::vector<std::size_t>`, each group of coincident input
+points (sorted, at least two members). Default: the groups are not reported.
+*/
+template <class OutputIterator>
+Named_parameters<OutputIterator, internal_np::duplicate_groups_output_t>
+duplicate_groups_output(OutputIterator out)
+{ return Named_parameters<OutputIterator, internal_np::duplicate_groups_output_t>(out); }
+
+} // namespace parameters
+} // namespace Proximity_graphs
+} // namespace CGAL
+
+#endif // CGAL_PROXIMITY_GRAPHS_PARAMETERS_H

@@ -1,0 +1,22 @@
+find_package(Catch2 2 REQUIRED)
+
+# Unit tests of the predicates, parameters and API surface (several kernels and point ranges).
+add_executable(test_api test_main.cpp test_predicates.cpp test_api.cpp)
+target_link_libraries(test_api PRIVATE pg_with_tbb Catch2::Catch2)
+add_test(NAME api COMMAND test_api)
+set_tests_properties(api PROPERTIES LABELS "unit")
+
+foreach(dir property cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+# A downstream project finds the installed package with find_package(Proximity_graphs).
+add_test(NAME install_and_find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install_and_find_package PROPERTIES LABELS "install")

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(Proximity_graphs_consumer LANGUAGES CXX)
+find_package(Proximity_graphs REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE Proximity_graphs::Proximity_graphs)

@@ -1,0 +1,118 @@
+// The package's own predicates against the kernel's: the β-lune for β = 1 and β = 2 must be the
+// Gabriel ball and the RNG lune, exactly, on inputs where boundary cases abound (small grids,
+// and the same grids scaled to huge and tiny magnitudes or shifted by one ulp).
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Proximity_graphs/Proximity_graph_traits_2.h>
+#include <CGAL/Proximity_graphs/Proximity_graph_traits_3.h>
+#include <CGAL/Proximity_graphs/internal/Exact_tests.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace PG = CGAL::Proximity_graphs;
+
+namespace {
+
+typedef CGAL::Epick K;
+typedef CGAL::Epeck EK;
+
+// RNG lune from its definition, on the exact kernel (Epick's squared_distance is a rounded double):
+// strictly closer to both p and q than they are to each other.
+CGAL::Bounded_side rng_side(const K::Point_3& p, const K::Point_3& q, const K::Point_3& v)
+{
+  const EK::Point_3 ep(p.x(), p.y(), p.z()), eq(q.x(), q.y(), q.z()), ev(v.x(), v.y(), v.z());
+  const EK::FT dpq = CGAL::squared_distance(ep, eq);
+  const CGAL::Comparison_result a = CGAL::compare(CGAL::squared_distance(ep, ev), dpq);
+  const CGAL::Comparison_result b = CGAL::compare(CGAL::squared_distance(eq, ev), dpq);
+  if(a == CGAL::LARGER || b == CGAL::LARGER) return CGAL::ON_UNBOUNDED_SIDE;
+  return (a == CGAL::SMALLER && b == CGAL::SMALLER) ? CGAL::ON_BOUNDED_SIDE : CGAL::ON_BOUNDARY;
+}
+
+std::vector<K::Point_3> grid_points(int side, double scale, bool perturb)
+{
+  std::vector<K::Point_3> pts;
+  for(int x = 0; x < side; ++x)
+    for(int y = 0; y < side; ++y)
+      for(int z = 0; z < 2; ++z) {
+        double c[3] = {x * scale, y * scale, z * scale};
+        if(perturb && (x + 2 * y + 3 * z) % 3 == 0) c[(x + y) % 3] = std::nextafter(c[(x + y) % 3], 1e300);
+        pts.emplace_back(c[0], c[1], c[2]);
+      }
+  return pts;
+}
+
+} // namespace
+
+TEST_CASE("beta lune at beta = 1 and 2 equals the kernel's Gabriel ball and RNG lune (3D)", "[predicates]")
+{
+  const PG::Proximity_graph_traits_3<K> traits;
+  const auto lune = traits.side_of_beta_lune_3_object();
+  const auto ball = traits.side_of_bounded_sphere_3_object();
+  const double scales[] = {1.0, std::ldexp(1.0, 400), std::ldexp(1.0, -400), 0.1};
+  std::size_t checked = 0, boundary = 0;
+  for(double scale : scales)
+    for(bool perturb : {false, true}) {
+      const auto pts = grid_points(4, scale, perturb);
+      for(const auto& p : pts)
+        for(const auto& q : pts) {
+          if(p == q) continue;
+          for(const auto& v : pts) {
+            if(v == p || v == q) continue;
+            const CGAL::Bounded_side g = lune(p, q, v, 1.0);
+            REQUIRE(g == ball(p, q, v));
+            REQUIRE(lune(p, q, v, 2.0) == rng_side(p, q, v));
+            boundary += (g == CGAL::ON_BOUNDARY);
+            ++checked;
+          }
+        }
+    }
+  CHECK(checked > 100000);
+  CHECK(boundary > 1000); // the grids really exercise the boundary case
+}
+
+TEST_CASE("beta lune agrees between Epick and Epeck on random near-degenerate triples", "[predicates]")
+{
+  std::mt19937_64 rng(12345);
+  std::uniform_int_distribution<int> small(-3, 3);
+  const PG::Proximity_graph_traits_2<K> tk;
+  const PG::Proximity_graph_traits_2<EK> te;
+  const double betas[] = {1.0, 1.25, 1.5, 2.0, 3.0, 10.0};
+  for(int it = 0; it < 20000; ++it) {
+    const K::Point_2 p(small(rng), small(rng)), q(small(rng), small(rng)), v(small(rng), small(rng));
+    if(p == q || v == p || v == q) continue;
+    for(double beta : betas) {
+      const EK::Point_2 ep(p.x(), p.y()), eq(q.x(), q.y()), ev(v.x(), v.y());
+      REQUIRE(tk.side_of_beta_lune_2_object()(p, q, v, beta) == te.side_of_beta_lune_2_object()(ep, eq, ev, beta));
+    }
+  }
+}
+
+TEST_CASE("semi-static filter of the kill tests agrees with the exact predicates", "[predicates]")
+{
+  // Exact_tests answers Epick queries with a double filter first; compare it with the same tests
+  // on the exact kernel for points that are one ulp off the boundary, at many magnitudes.
+  std::mt19937_64 rng(777);
+  std::uniform_int_distribution<int> small(-4, 4);
+  std::uniform_int_distribution<int> exponent(-500, 500);
+  for(PG::Neighborhood policy : {PG::Neighborhood::open, PG::Neighborhood::closed})
+    for(double beta : {1.0, 2.0, 1.75}) {
+      const PG::internal::Exact_tests<PG::Proximity_graph_traits_3<K>, 3> fast(PG::Proximity_graph_traits_3<K>(), policy, beta);
+      const PG::internal::Exact_tests<PG::Proximity_graph_traits_3<EK>, 3> exact(PG::Proximity_graph_traits_3<EK>(), policy, beta);
+      for(int it = 0; it < 20000; ++it) {
+        const double s = std::ldexp(1.0, exponent(rng));
+        double c[9];
+        for(double& x : c) x = small(rng) * s;
+        if(it % 2) c[small(rng) + 4] = std::nextafter(c[small(rng) + 4], 0.0);
+        const K::Point_3 p(c[0], c[1], c[2]), q(c[3], c[4], c[5]), v(c[6], c[7], c[8]);
+        if(p == q || v == p || v == q) continue;
+        const EK::Point_3 ep(c[0], c[1], c[2]), eq(c[3], c[4], c[5]), ev(c[6], c[7], c[8]);
+        REQUIRE(fast.kills_gabriel(p, q, v) == exact.kills_gabriel(ep, eq, ev));
+        REQUIRE(fast.kills_lune(p, q, v) == exact.kills_lune(ep, eq, ev));
+      }
+    }
+}
