@@ -166,7 +166,7 @@ TEST_CASE("duplicates are merged onto the lowest index, or rejected", "[api]")
   try {
     PG::make_gabriel_graph(pts, PG::parameters::duplicates(PG::Duplicates_policy::reject));
   } catch(const PG::Invalid_input& e) {
-    CHECK(e.index() == 4); // the first duplicate in coordinate order: (0,0) again
+    CHECK(e.index() == 2); // the first point that repeats an earlier one
   }
 }
 

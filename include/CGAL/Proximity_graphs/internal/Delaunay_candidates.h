@@ -63,24 +63,6 @@ struct Delaunay_candidates
   }
 };
 
-// Builds the triangulation of the sites, inserting them in their (Hilbert) order with the
-// previous vertex as hint, and stores the local id as vertex info.
-template <class GT, int D>
-void triangulate(const std::vector<typename Dimension_tools<GT, D>::Point>& points,
-                 typename Dimension_tools<GT, D>::Triangulation& dt)
-{
-  typename Dimension_tools<GT, D>::Triangulation::Vertex_handle hint;
-  for(std::size_t i = 0; i < points.size(); ++i) {
-    if constexpr(D == 2) {
-      typename Dimension_tools<GT, D>::Cell_handle face;
-      if(hint != nullptr) face = hint->face();
-      hint = dt.insert(points[i], face);
-    } else
-      hint = dt.insert(points[i], hint);
-    hint->info() = Local_id(i);
-  }
-}
-
 template <class Tr, int D> struct Cell_handle_of { typedef typename Tr::Cell_handle type; };
 template <class Tr> struct Cell_handle_of<Tr, 2> { typedef typename Tr::Face_handle type; };
 
@@ -136,29 +118,24 @@ private:
     return f;
   }
 
-  template <class Cells>
-  void collect_finite_cells(Cells& cells) const
-  {
-    if constexpr(D == 2) {
-      cells.reserve(dt_.number_of_faces());
-      for(auto f = dt_.finite_faces_begin(); f != dt_.finite_faces_end(); ++f) cells.push_back(f);
-    } else {
-      cells.reserve(dt_.number_of_finite_cells());
-      for(auto c = dt_.finite_cells_begin(); c != dt_.finite_cells_end(); ++c) cells.push_back(c);
-    }
-  }
-
-  // Every edge appears once per incident cell: count, fill, then sort and merge per vertex.
+  // Every edge appears once per incident cell: copy the cells' ids into a flat array (the only
+  // pass that follows the triangulation's pointers), count, fill, then sort and merge per vertex.
   void full_dimensional_edges(Delaunay_candidates<GT, D>& result, std::size_t m) const
   {
-    std::vector<Cell> cells;
-    collect_finite_cells(cells);
+    std::vector<std::uint32_t> cell_ids;
+    if constexpr(D == 2) cell_ids.reserve(3 * dt_.number_of_faces());
+    else cell_ids.reserve(4 * dt_.number_of_finite_cells());
+    for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c)
+      for(int i = 0; i <= D; ++i) cell_ids.push_back(std::uint32_t(c->vertex(i)->info()));
+    const std::size_t number_of_cells = cell_ids.size() / (D + 1);
 
     std::vector<std::size_t> start(m + 1, 0);
-    for(const Cell& c : cells)
+    for(std::size_t k = 0; k < number_of_cells; ++k) {
+      const std::uint32_t* ids = cell_ids.data() + k * (D + 1);
       for(int a = 0; a <= D; ++a)
         for(int b = a + 1; b <= D; ++b)
-          ++start[(std::min)(id_of(c, a), id_of(c, b)) + 1];
+          ++start[(std::min)(ids[a], ids[b]) + 1];
+    }
     for(std::size_t i = 0; i < m; ++i) start[i + 1] += start[i];
 
     // entry = (larger id << 2) | ring flags
@@ -166,18 +143,19 @@ private:
     std::unique_ptr<std::atomic<std::size_t>[]> cursor(new std::atomic<std::size_t>[m]);
     for(std::size_t i = 0; i < m; ++i) cursor[i].store(start[i], std::memory_order_relaxed);
 
-    for_each_chunk<ConcurrencyTag>(cells.size(), [&](std::size_t begin, std::size_t end) {
-      std::uint32_t ids[D + 1];
+    for_each_chunk<ConcurrencyTag>(number_of_cells, [&](std::size_t begin, std::size_t end) {
       for(std::size_t k = begin; k < end; ++k) {
-        for(int i = 0; i <= D; ++i) ids[i] = id_of(cells[k], i);
+        const std::uint32_t* ids = cell_ids.data() + k * (D + 1);
         for(int a = 0; a <= D; ++a)
           for(int b = a + 1; b <= D; ++b) {
-            const std::uint8_t f = ring_flags(ids, a, b);
+            const std::uint8_t f = (ball_ || lune_) ? ring_flags(ids, a, b) : std::uint8_t(0);
             const std::uint32_t lo = (std::min)(ids[a], ids[b]), hi = (std::max)(ids[a], ids[b]);
             entries[cursor[lo].fetch_add(1, std::memory_order_relaxed)] = (hi << 2) | f;
           }
       }
     });
+    cell_ids.clear();
+    cell_ids.shrink_to_fit();
 
     // Merge the copies of each edge: an edge is removed if any of its cells removed it.
     std::vector<std::size_t> kept(m, 0);

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -187,10 +188,22 @@ private:
     pairs.resize(out);
   }
 
+  // Sorting 64-bit keys (i << 32 | j) is markedly faster than sorting pairs of size_t.
   std::vector<Edge> to_input_edges(const std::vector<Local_edge>& local) const
   {
     std::vector<Edge> edges;
     edges.reserve(local.size());
+    if(input_index_.size() < (std::size_t(1) << 32)) {
+      std::vector<std::uint64_t> keys;
+      keys.reserve(local.size());
+      for(const Local_edge& e : local) {
+        const std::uint64_t i = input_index_[e.first], j = input_index_[e.second];
+        keys.push_back(i < j ? (i << 32 | j) : (j << 32 | i));
+      }
+      std::sort(keys.begin(), keys.end());
+      for(std::uint64_t k : keys) edges.emplace_back(std::size_t(k >> 32), std::size_t(k & 0xffffffffu));
+      return edges;
+    }
     for(const Local_edge& e : local) {
       const std::size_t i = input_index_[e.first], j = input_index_[e.second];
       edges.emplace_back((std::min)(i, j), (std::max)(i, j));

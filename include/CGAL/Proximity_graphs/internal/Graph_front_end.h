@@ -109,14 +109,13 @@ OutputIterator graph_of_points(const PointRange& range, Graph_kind kind,
   const Duplicates_policy duplicates =
     parameters::choose_parameter(parameters::get_parameter(np, internal_np::duplicates_policy),
                                  Duplicates_policy::merge);
-  const Site_set<GT, D> sites = make_site_set<GT, D>(range, Helper::point_map(np), gt, duplicates);
+  typename Dimension_tools<GT, D>::Triangulation dt(gt);
+  const Site_set<GT, D> sites = make_triangulated_site_set<GT, D>(range, Helper::point_map(np), gt, duplicates, dt);
 
   auto groups_out = parameters::choose_parameter<CGAL::Emptyset_iterator>(
     parameters::get_parameter(np, internal_np::duplicate_groups_output));
   for(const auto& g : sites.duplicate_groups) *groups_out++ = g;
 
-  typename Dimension_tools<GT, D>::Triangulation dt(gt);
-  triangulate<GT, D>(sites.points, dt);
   std::vector<Local_id> ids(sites.size());
   std::iota(ids.begin(), ids.end(), Local_id(0)); // already in Hilbert order
   const Graph_builder<ConcurrencyTag, GT, D> builder(gt, dt, sites.points, sites.input_index, ids);

@@ -49,15 +49,18 @@ bool has_finite_coordinates(const Point& p)
   return true;
 }
 
-// Reads the range through the point map, rejects non-finite coordinates, merges (or rejects)
-// exact duplicates and numbers the sites along a Hilbert curve.
+// Reads the range through the point map, rejects non-finite coordinates, numbers the sites along
+// a Hilbert curve and triangulates them in that order, each insertion hinted by the previous
+// vertex. The triangulation's exact point location finds coincident points: they form one site,
+// recorded under the lowest input index of the group.
 template <class GT, int D, class PointRange, class PointMap>
-Site_set<GT, D> make_site_set(const PointRange& range, PointMap point_map, const GT& gt,
-                              Duplicates_policy policy)
+Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap point_map, const GT& gt,
+                                           Duplicates_policy policy,
+                                           typename Dimension_tools<GT, D>::Triangulation& dt)
 {
   typedef Dimension_tools<GT, D> Tools;
   typedef typename Tools::Point Point;
-  typedef typename GT::FT FT;
+  typedef typename Tools::Triangulation::Vertex_handle Vertex_handle;
 
   Site_set<GT, D> sites;
   std::vector<Point> all;
@@ -70,58 +73,54 @@ Site_set<GT, D> make_site_set(const PointRange& range, PointMap point_map, const
   }
   const std::size_t n = all.size();
   sites.number_of_points = n;
-  if(n > std::size_t((std::numeric_limits<Local_id>::max)()) / 4)
+  if(n >= std::size_t((std::numeric_limits<Local_id>::max)()) / 4)
     throw Invalid_input("too many points: at most " +
-                        std::to_string((std::numeric_limits<Local_id>::max)() / 4) + " are supported");
+                        std::to_string((std::numeric_limits<Local_id>::max)() / 4 - 1) + " are supported");
 
-  // Duplicates: sort by coordinates, ties by index, so each group is consecutive and starts with
-  // its lowest index. Doubles compare exactly, so they are compared directly.
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  auto less = [&](std::size_t a, std::size_t b) {
-    if constexpr(std::is_same<FT, double>::value) {
-      for(int i = 0; i < D; ++i) {
-        const double x = all[a].cartesian(i), y = all[b].cartesian(i);
-        if(x != y) return x < y;
-      }
-      return a < b;
+  std::vector<Local_id> order(n);
+  std::iota(order.begin(), order.end(), Local_id(0));
+  Tools::hilbert_sort(gt, order, all);
+
+  std::vector<std::vector<std::size_t>> members; // local id -> the other input indices of its group
+  sites.points.reserve(n);
+  sites.input_index.reserve(n);
+  Vertex_handle hint;
+  for(Local_id input : order) {
+    const std::size_t before = dt.number_of_vertices();
+    if constexpr(D == 2) {
+      typename Tools::Cell_handle face;
+      if(hint != nullptr) face = hint->face();
+      hint = dt.insert(all[input], face);
     } else {
-      if(Tools::less(gt, all[a], all[b])) return true;
-      if(Tools::less(gt, all[b], all[a])) return false;
-      return a < b;
+      hint = dt.insert(all[input], hint);
     }
-  };
-  std::sort(order.begin(), order.end(), less);
+    if(dt.number_of_vertices() == before) { // the point is an existing vertex
+      const Local_id id = hint->info();
+      if(members.size() <= id) members.resize(std::size_t(id) + 1);
+      members[id].push_back(input);
+      continue;
+    }
+    hint->info() = Local_id(sites.points.size());
+    sites.points.push_back(all[input]);
+    sites.input_index.push_back(input);
+  }
 
-  std::vector<std::size_t> representatives;
-  representatives.reserve(n);
-  for(std::size_t k = 0; k < n;) {
-    std::size_t end = k + 1;
-    while(end < n && Tools::equal(gt, all[order[k]], all[order[end]])) ++end;
-    if(end - k > 1) {
-      if(policy == Duplicates_policy::reject)
-        throw Invalid_input("point " + std::to_string(order[k + 1]) + " coincides with point " +
-                            std::to_string(order[k]), order[k + 1]);
-      sites.duplicate_groups.emplace_back(order.begin() + k, order.begin() + end);
-    }
-    representatives.push_back(order[k]);
-    k = end;
+  for(std::size_t id = 0; id < members.size(); ++id) {
+    if(members[id].empty()) continue;
+    std::vector<std::size_t> group = std::move(members[id]);
+    group.push_back(sites.input_index[id]);
+    std::sort(group.begin(), group.end());
+    sites.input_index[id] = group.front();
+    sites.duplicate_groups.push_back(std::move(group));
   }
   std::sort(sites.duplicate_groups.begin(), sites.duplicate_groups.end());
-
-  // Hilbert order of the sites.
-  std::vector<Point> unique_points;
-  unique_points.reserve(representatives.size());
-  for(std::size_t r : representatives) unique_points.push_back(all[r]);
-  std::vector<Local_id> ids(representatives.size());
-  std::iota(ids.begin(), ids.end(), Local_id(0));
-  Tools::hilbert_sort(gt, ids, unique_points);
-
-  sites.points.reserve(ids.size());
-  sites.input_index.reserve(ids.size());
-  for(Local_id id : ids) {
-    sites.points.push_back(unique_points[id]);
-    sites.input_index.push_back(representatives[id]);
+  if(policy == Duplicates_policy::reject && !sites.duplicate_groups.empty()) {
+    // name the first input point that repeats an earlier one
+    std::size_t first = n, earlier = n;
+    for(const auto& g : sites.duplicate_groups)
+      if(g[1] < first) { first = g[1]; earlier = g[0]; }
+    throw Invalid_input("point " + std::to_string(first) + " coincides with point " + std::to_string(earlier),
+                        first);
   }
   return sites;
 }

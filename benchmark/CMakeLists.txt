@@ -1,0 +1,2 @@
+add_executable(benchmark_proximity_graphs benchmark_proximity_graphs.cpp)
+target_link_libraries(benchmark_proximity_graphs PRIVATE pg_with_tbb)
