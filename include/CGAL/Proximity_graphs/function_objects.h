@@ -39,9 +39,12 @@ template <class K, class Point, class Vector>
 class Side_of_beta_lune
 {
 public:
+  /// the result type
   typedef Bounded_side result_type;
+  /// the number type of the kernel
   typedef typename K::FT FT;
 
+  /// returns the side of `v` with respect to the β-lune of `p` and `q`; `beta` must be at least 1
   result_type operator()(const Point& p, const Point& q, const Point& v, const FT& beta) const
   {
     // Written with Uncertain-aware tests so that an interval kernel answers whenever one of the

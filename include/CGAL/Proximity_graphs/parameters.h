@@ -35,6 +35,7 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   /// the \cgal chain type this class extends
   using Cgal_chain = CGAL::Named_function_parameters<T, Tag, Base>;
   using Cgal_chain::Cgal_chain;
+  /// converts a \cgal chain so that options of this package can be appended to it
   Named_parameters(const Cgal_chain& c) : Cgal_chain(c) {}
 
   /// adds the neighbourhood policy of lune and ball graphs (default `Neighborhood::open`)
