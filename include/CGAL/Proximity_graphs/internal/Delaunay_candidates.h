@@ -118,6 +118,38 @@ private:
     return f;
   }
 
+  // Merges the entries of one vertex that name the same neighbour (OR of their flags), in place;
+  // returns how many distinct neighbours remain, sorted. A vertex has a few dozen entries, so a
+  // small open-addressing table beats sorting them; large stars fall back to sorting.
+  static std::size_t merge_copies(std::uint32_t* first, std::uint32_t* last)
+  {
+    const std::size_t count = std::size_t(last - first);
+    constexpr std::uint32_t empty = 0xffffffffu; // key 2^30 - 1: never an id
+    std::uint32_t* out = first;
+    if(count <= 96) {
+      std::uint32_t table[256];
+      std::fill(table, table + 256, empty);
+      for(const std::uint32_t* it = first; it != last; ++it) {
+        const std::uint32_t key = *it >> 2;
+        std::uint32_t h = (key * 2654435761u) >> 24;
+        while(table[h] != empty && (table[h] >> 2) != key) h = (h + 1) & 255;
+        table[h] = (table[h] == empty) ? *it : (table[h] | *it);
+      }
+      for(std::uint32_t e : table)
+        if(e != empty) *out++ = e;
+      std::sort(first, out); // distinct keys, so this orders by neighbour
+      return std::size_t(out - first);
+    }
+    std::sort(first, last);
+    for(std::uint32_t* it = first; it != last;) {
+      std::uint32_t merged = *it;
+      const std::uint32_t key = *it >> 2;
+      for(++it; it != last && (*it >> 2) == key; ++it) merged |= *it;
+      *out++ = merged;
+    }
+    return std::size_t(out - first);
+  }
+
   // Every edge appears once per incident cell: copy the cells' ids into a flat array (the only
   // pass that follows the triangulation's pointers), count, fill, then sort and merge per vertex.
   void full_dimensional_edges(Delaunay_candidates<GT, D>& result, std::size_t m) const
@@ -140,39 +172,35 @@ private:
 
     // entry = (larger id << 2) | ring flags
     std::vector<std::uint32_t> entries(start[m]);
-    std::unique_ptr<std::atomic<std::size_t>[]> cursor(new std::atomic<std::size_t>[m]);
-    for(std::size_t i = 0; i < m; ++i) cursor[i].store(start[i], std::memory_order_relaxed);
-
-    for_each_chunk<ConcurrencyTag>(number_of_cells, [&](std::size_t begin, std::size_t end) {
+    auto fill_cells = [&](std::size_t begin, std::size_t end, auto&& next_slot) {
       for(std::size_t k = begin; k < end; ++k) {
         const std::uint32_t* ids = cell_ids.data() + k * (D + 1);
         for(int a = 0; a <= D; ++a)
           for(int b = a + 1; b <= D; ++b) {
             const std::uint8_t f = (ball_ || lune_) ? ring_flags(ids, a, b) : std::uint8_t(0);
             const std::uint32_t lo = (std::min)(ids[a], ids[b]), hi = (std::max)(ids[a], ids[b]);
-            entries[cursor[lo].fetch_add(1, std::memory_order_relaxed)] = (hi << 2) | f;
+            entries[next_slot(lo)] = (hi << 2) | f;
           }
       }
-    });
+    };
+    if constexpr(is_parallel<ConcurrencyTag>()) {
+      std::unique_ptr<std::atomic<std::size_t>[]> cursor(new std::atomic<std::size_t>[m]);
+      for(std::size_t i = 0; i < m; ++i) cursor[i].store(start[i], std::memory_order_relaxed);
+      for_each_chunk<ConcurrencyTag>(number_of_cells, [&](std::size_t begin, std::size_t end) {
+        fill_cells(begin, end, [&](std::uint32_t lo) { return cursor[lo].fetch_add(1, std::memory_order_relaxed); });
+      });
+    } else {
+      std::vector<std::size_t> cursor(start.begin(), start.end() - 1);
+      fill_cells(0, number_of_cells, [&](std::uint32_t lo) { return cursor[lo]++; });
+    }
     cell_ids.clear();
     cell_ids.shrink_to_fit();
 
     // Merge the copies of each edge: an edge is removed if any of its cells removed it.
     std::vector<std::size_t> kept(m, 0);
     for_each_chunk<ConcurrencyTag>(m, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t i = begin; i < end; ++i) {
-        std::uint32_t* first = entries.data() + start[i];
-        std::uint32_t* last = entries.data() + start[i + 1];
-        std::sort(first, last);
-        std::uint32_t* out = first;
-        for(std::uint32_t* it = first; it != last;) {
-          std::uint32_t merged = *it;
-          const std::uint32_t key = *it >> 2;
-          for(++it; it != last && (*it >> 2) == key; ++it) merged |= *it;
-          *out++ = merged;
-        }
-        kept[i] = std::size_t(out - first);
-      }
+      for(std::size_t i = begin; i < end; ++i)
+        kept[i] = merge_copies(entries.data() + start[i], entries.data() + start[i + 1]);
     });
 
     result.offsets.assign(m + 1, 0);

@@ -15,6 +15,7 @@
 #include <CGAL/Proximity_graphs/internal/Exact_tests.h>
 #include <CGAL/Proximity_graphs/internal/kruskal.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
+#include <CGAL/Proximity_graphs/internal/radix_sort.h>
 
 #include <CGAL/Interval_nt.h>
 
@@ -188,7 +189,7 @@ private:
     pairs.resize(out);
   }
 
-  // Sorting 64-bit keys (i << 32 | j) is markedly faster than sorting pairs of size_t.
+  // Edges as 64-bit keys (i << 32 | j), radix-sorted: several times faster than sorting pairs.
   std::vector<Edge> to_input_edges(const std::vector<Local_edge>& local) const
   {
     std::vector<Edge> edges;
@@ -200,7 +201,7 @@ private:
         const std::uint64_t i = input_index_[e.first], j = input_index_[e.second];
         keys.push_back(i < j ? (i << 32 | j) : (j << 32 | i));
       }
-      std::sort(keys.begin(), keys.end());
+      radix_sort(keys);
       for(std::uint64_t k : keys) edges.emplace_back(std::size_t(k >> 32), std::size_t(k & 0xffffffffu));
       return edges;
     }
