@@ -4,6 +4,7 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/proximity_graphs.h>
 
@@ -114,6 +115,18 @@ TEST_CASE("point maps, output iterators and named parameters", "[api]")
   // geom_traits given explicitly
   const PG::Proximity_graph_traits_2<K> traits;
   CHECK(PG::make_gabriel_graph(pts, PG::parameters::geom_traits(traits)).edges == plain);
+}
+
+TEST_CASE("a CGAL::Point_set_3 through its point map", "[api]")
+{
+  const auto pts = random_points<K::Point_3>(300, 9);
+  CGAL::Point_set_3<K::Point_3> set;
+  for(const auto& p : pts) set.insert(p);
+  Edges via_set;
+  PG::relative_neighborhood_graph(set, std::back_inserter(via_set), PG::parameters::point_map(set.point_map()));
+  CHECK(via_set == PG::make_relative_neighborhood_graph(pts).edges);
+  CHECK(PG::make_euclidean_minimum_spanning_tree(set, PG::parameters::point_map(set.point_map())).edges ==
+        PG::make_euclidean_minimum_spanning_tree(pts).edges);
 }
 
 TEST_CASE("existing triangulations", "[api]")
