@@ -1,0 +1,53 @@
+# Tests of the proximity_graph command-line program: run_cli_tests.sh runs the program on small
+# inputs and checks exit status, messages and output. One CTest test per case.
+
+if(NOT TARGET proximity_graph)
+  message(STATUS "NOTICE: the proximity_graph program is not built; its tests are skipped")
+  return()
+endif()
+
+find_program(PROXIMITY_GRAPHS_BASH bash)
+if(NOT PROXIMITY_GRAPHS_BASH)
+  message(STATUS "NOTICE: bash not found; the tests of proximity_graph are skipped")
+  return()
+endif()
+
+set(PROXIMITY_GRAPH_CLI_TEST_CASES
+  format_edges
+  format_json
+  format_ply
+  format_svg
+  format_svg_needs_2d
+  output_file
+  graphs_square_centre
+  delaunay_cocircular
+  input_3d
+  few_points
+  exact_input
+  stdin
+  comments_and_blank_lines
+  mesh_input
+  duplicates_merge
+  duplicates_error
+  bad_nan
+  bad_inf
+  bad_token
+  bad_mixed_dimensions
+  bad_dimension
+  bad_empty
+  bad_missing_file
+  bad_command_line
+  bad_unknown_option
+  bad_missing_argument
+  bad_beta
+  failed_run_leaves_no_file
+  help
+  sample_data_2d
+  sample_data_3d)
+
+foreach(case IN LISTS PROXIMITY_GRAPH_CLI_TEST_CASES)
+  add_test(NAME cli.${case}
+           COMMAND ${PROXIMITY_GRAPHS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_tests.sh
+                   $<TARGET_FILE:proximity_graph> ${CMAKE_CURRENT_SOURCE_DIR}/../../data ${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli" TIMEOUT 120)
+endforeach()

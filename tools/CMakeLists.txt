@@ -1,0 +1,10 @@
+# The proximity_graph command-line program.
+
+find_package(Threads REQUIRED)
+
+add_executable(proximity_graph proximity_graph.cpp)
+target_link_libraries(proximity_graph PRIVATE pg_with_tbb Threads::Threads)
+set_target_properties(proximity_graph PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+install(TARGETS proximity_graph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
