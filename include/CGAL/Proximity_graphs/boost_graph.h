@@ -10,13 +10,17 @@
 
 #include <CGAL/Proximity_graphs/Edge_list.h>
 
+#include <CGAL/Dimension.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/number_utils.h>
+#include <CGAL/property_map.h>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <type_traits>
 
 namespace CGAL {
 namespace Proximity_graphs {
@@ -58,7 +62,13 @@ Weighted_boost_graph to_weighted_boost_graph(const PointRange& points, const Edg
   for(const Edge& e : graph.edges) {
     const auto& p = get(point_map, *(begin + e.first));
     const auto& q = get(point_map, *(begin + e.second));
-    const double length = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q)));
+    typedef typename CGAL::Kernel_traits<std::decay_t<decltype(p)>>::Kernel Kernel;
+    double squared_length = 0;
+    for(int i = 0; i < CGAL::Ambient_dimension<std::decay_t<decltype(p)>, Kernel>::value; ++i) {
+      const double d = CGAL::to_double(p.cartesian(i)) - CGAL::to_double(q.cartesian(i));
+      squared_length += d * d;
+    }
+    const double length = std::sqrt(squared_length);
     boost::add_edge(e.first, e.second, length, g);
   }
   return g;

@@ -9,6 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_FUNCTION_OBJECTS_H
 
 #include <CGAL/enum.h>
+#include <CGAL/number_utils.h>
 #include <CGAL/Uncertain.h>
 
 namespace CGAL {

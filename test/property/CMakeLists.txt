@@ -1,0 +1,30 @@
+# Property tests: the library against an exact brute-force oracle (test/oracle) on
+# generated inputs (test/generators). The oracle uses GMP rationals through gmpxx.
+
+find_package(Catch2 REQUIRED)
+find_library(PG_GMPXX_LIBRARY NAMES gmpxx REQUIRED)
+find_library(PG_GMP_LIBRARY NAMES gmp REQUIRED)
+find_path(PG_GMPXX_INCLUDE_DIR NAMES gmpxx.h REQUIRED)
+
+set(pg_property_tests
+  test_oracle_selftest   # the oracle checked by itself (hand-worked cases, exact LP, CGAL triangulations)
+  test_properties_2      # 2D: library == oracle, invariants
+  test_properties_3)     # 3D: library == oracle, invariants
+
+foreach(name IN LISTS pg_property_tests)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/..
+    ${PG_GMPXX_INCLUDE_DIR})
+  target_link_libraries(${name} PRIVATE pg_with_tbb Catch2::Catch2 ${PG_GMPXX_LIBRARY} ${PG_GMP_LIBRARY})
+endforeach()
+
+add_test(NAME property.oracle_selftest COMMAND test_oracle_selftest)
+set_tests_properties(property.oracle_selftest PROPERTIES LABELS "property;oracle")
+
+foreach(dim 2 3)
+  add_test(NAME property.${dim}d COMMAND test_properties_${dim} "[${dim}d]~[named]")
+  add_test(NAME property.${dim}d.named COMMAND test_properties_${dim} "[named]")
+  set_tests_properties(property.${dim}d property.${dim}d.named PROPERTIES LABELS "property;${dim}d" TIMEOUT 600)
+endforeach()
