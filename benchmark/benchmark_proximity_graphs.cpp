@@ -12,6 +12,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/proximity_graphs.h>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/kruskal_min_spanning_tree.hpp>
 #include <CGAL/Proximity_graphs/internal/Graph_builder.h>
 #include <CGAL/Proximity_graphs/internal/Site_set.h>
 
@@ -37,6 +39,13 @@ namespace {
 double now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double cpu_now()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 double peak_mb()
@@ -70,32 +79,37 @@ std::vector<Point> make_points(const Dataset& d)
   return pts;
 }
 
-void report(const Dataset& d, const char* what, double seconds, double build, std::size_t edges)
+struct Timing { double wall, cpu; };
+
+Timing since(const Timing& start) { return {now() - start.wall, cpu_now() - start.cpu}; }
+Timing start_timer() { return {now(), cpu_now()}; }
+
+void report(const Dataset& d, const std::string& what, const Timing& t, const Timing& build, std::size_t edges)
 {
-  std::printf("dataset=%s n=%zu what=%s seconds=%.4f ratio_to_cgal_build=%.3f edges=%zu peak_mb=%.0f\n",
-              d.name.c_str(), d.n, what, seconds, seconds / build, edges, peak_mb());
+  std::printf("dataset=%s n=%zu what=%s seconds=%.4f cpu_seconds=%.4f ratio_to_cgal_build=%.3f edges=%zu peak_mb=%.0f\n",
+              d.name.c_str(), d.n, what.c_str(), t.wall, t.cpu, t.wall / build.wall, edges, peak_mb());
   std::fflush(stdout);
 }
 
 // CGAL's own build, as a user would write it: points with their index, range insertion.
 template <int D>
-double cgal_build_seconds(const std::vector<typename std::conditional_t<D == 2, K::Point_2, K::Point_3>>& pts,
-                          std::size_t* edges)
+Timing cgal_build_time(const std::vector<typename std::conditional_t<D == 2, K::Point_2, K::Point_3>>& pts,
+                       std::size_t* edges)
 {
   typedef std::conditional_t<D == 2, K::Point_2, K::Point_3> Point;
   std::vector<std::pair<Point, std::size_t>> with_index;
   for(std::size_t i = 0; i < pts.size(); ++i) with_index.emplace_back(pts[i], i);
-  const double t0 = now();
+  const Timing t0 = start_timer();
   if constexpr(D == 2) {
     typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb;
     CGAL::Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb>> dt(with_index.begin(), with_index.end());
-    const double t = now() - t0;
-    *edges = dt.number_of_vertices() * 3; // bound, for the log only
+    const Timing t = since(t0);
+    *edges = dt.number_of_vertices() + dt.number_of_faces() - 1; // Euler: finite edges
     return t;
   } else {
     typedef CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K> Vb;
     CGAL::Delaunay_triangulation_3<K, CGAL::Triangulation_data_structure_3<Vb>> dt(with_index.begin(), with_index.end());
-    const double t = now() - t0;
+    const Timing t = since(t0);
     *edges = dt.number_of_finite_edges();
     return t;
   }
@@ -109,17 +123,17 @@ void run_graph(const Dataset& d, const std::string& graph)
   typedef std::conditional_t<D == 2, PG::Proximity_graph_traits_2<K>, PG::Proximity_graph_traits_3<K>> GT;
   const std::vector<Point> pts = make_points<Point>(d);
   std::size_t cgal_edges = 0;
-  const double build = cgal_build_seconds<D>(pts, &cgal_edges);
+  const Timing build = cgal_build_time<D>(pts, &cgal_edges);
   if(graph == "cgal_build") {
     report(d, "cgal_build", build, build, cgal_edges);
     return;
   }
   const GT gt;
-  double t0 = now();
+  Timing t0 = start_timer();
   typename PG::internal::Dimension_tools<GT, D>::Triangulation dt(gt);
   const auto sites = PG::internal::make_triangulated_site_set<GT, D>(
     pts, CGAL::Identity_property_map<Point>(), gt, PG::Duplicates_policy::merge, dt);
-  const double t_tri = now() - t0;
+  const Timing t_tri = since(t0);
   std::vector<PG::internal::Local_id> ids(sites.size());
   std::iota(ids.begin(), ids.end(), PG::internal::Local_id(0));
   const PG::internal::Graph_builder<Tag, GT, D> builder(gt, dt, sites.points, sites.input_index, ids);
@@ -129,7 +143,7 @@ void run_graph(const Dataset& d, const std::string& graph)
   if(graph == "triangulation_edges" && !parallel) {
     report(d, "package_triangulation", t_tri, build, dt.number_of_vertices());
   }
-  t0 = now();
+  t0 = start_timer();
   std::vector<PG::Edge> edges;
   if(graph == "triangulation_edges") edges = builder.triangulation_edges();
   else if(graph == "delaunay_graph") edges = builder.delaunay_graph();
@@ -138,9 +152,21 @@ void run_graph(const Dataset& d, const std::string& graph)
   else if(graph == "rng") edges = builder.lune_graph(2.0, PG::Neighborhood::open);
   else if(graph == "beta_1.5") edges = builder.lune_graph(1.5, PG::Neighborhood::open);
   else if(graph == "mst") edges = builder.minimum_spanning_tree();
-  const double t = now() - t0;
-  report(d, (graph + suffix + "_extra").c_str(), t, build, edges.size());
-  report(d, (graph + suffix + "_total").c_str(), t_tri + t, build, edges.size());
+  else if(graph == "bgl_kruskal_baseline") {
+    // What CGAL's BGL example does: Kruskal over all triangulation edges with double weights
+    // (inexact on ties); for comparison with the exact tree only.
+    typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                  boost::property<boost::edge_weight_t, double>> G;
+    const std::vector<PG::Edge> all = builder.triangulation_edges();
+    G g(pts.size());
+    for(const PG::Edge& e : all) boost::add_edge(e.first, e.second, CGAL::to_double(CGAL::squared_distance(pts[e.first], pts[e.second])), g);
+    std::vector<boost::graph_traits<G>::edge_descriptor> tree;
+    boost::kruskal_minimum_spanning_tree(g, std::back_inserter(tree));
+    for(const auto& e : tree) edges.emplace_back(boost::source(e, g), boost::target(e, g));
+  }
+  const Timing t = since(t0);
+  report(d, graph + suffix + "_extra", t, build, edges.size());
+  report(d, graph + suffix + "_total", {t_tri.wall + t.wall, t_tri.cpu + t.cpu}, build, edges.size());
 }
 
 template <int D>
@@ -181,7 +207,7 @@ int main(int argc, char** argv)
   if(quick) chosen = {{"uniform3_2e4", 3, 20000, false}, {"uniform2_2e4", 2, 20000, false}};
   if(chosen.empty()) chosen = all;
   const std::vector<std::string> graphs = {"cgal_build", "triangulation_edges", "delaunay_graph", "gabriel",
-                                           "gabriel_closed", "rng", "beta_1.5", "mst"};
+                                           "gabriel_closed", "rng", "beta_1.5", "mst", "bgl_kruskal_baseline"};
   for(const Dataset& d : chosen)
     for(const std::string& g : graphs) {
       if(d.dimension == 2) run_in_child<2>(d, g, false); else run_in_child<3>(d, g, false);

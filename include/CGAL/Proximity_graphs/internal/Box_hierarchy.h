@@ -32,6 +32,9 @@ class Box_hierarchy
 public:
   typedef std::array<double, D> Coords;
   struct Box { Coords lo, hi; };
+  // A ball, given with an enclosing box; `use_ball` is false when the radius is outside the
+  // range where squared distances are safe, and the box alone is then the query.
+  struct Query { Box box; Coords centre; double squared_radius; bool use_ball; };
 
   // `ids[k]` is the k-th point in Hilbert order, `coords(id)` returns an enclosing box of its
   // coordinates as a pair of Coords.
@@ -63,7 +66,7 @@ public:
   // Calls `visit(id)` for every point whose box meets `query`, until `visit` returns true.
   // Returns whether some call returned true.
   template <class Visitor>
-  bool find_any(const Box& query, Visitor&& visit) const
+  bool find_any(const Query& query, Visitor&& visit) const
   {
     if(ids_.empty()) return false;
     std::size_t stack[64 * 2];
@@ -71,12 +74,12 @@ public:
     stack[top++] = 1;
     while(top > 0) {
       const std::size_t node = stack[--top];
-      if(!overlaps(boxes_[node], query)) continue;
+      if(!meets(boxes_[node].lo, boxes_[node].hi, query)) continue;
       if(node >= first_leaf_) {
         const std::size_t l = node - first_leaf_;
         const std::size_t end = (std::min)(ids_.size(), (l + 1) * leaf_size);
         for(std::size_t k = l * leaf_size; k < end; ++k)
-          if(overlaps(leaf_lo_[k], leaf_hi_[k], query) && visit(ids_[k]))
+          if(meets(leaf_lo_[k], leaf_hi_[k], query) && visit(ids_[k]))
             return true;
       } else {
         stack[top++] = 2 * node + 1;
@@ -109,7 +112,19 @@ private:
       if(hi[i] < q.lo[i] || lo[i] > q.hi[i]) return false;
     return true;
   }
-  static bool overlaps(const Box& b, const Box& q) { return overlaps(b.lo, b.hi, q); }
+  // Whether the box [lo, hi] may meet the query ball: the box test is exact on the enclosing
+  // box; the distance test errs by a few ulps, far less than the 1e-9 relative slack.
+  static bool meets(const Coords& lo, const Coords& hi, const Query& q)
+  {
+    if(!overlaps(lo, hi, q.box)) return false;
+    if(!q.use_ball) return true;
+    double squared_distance = 0;
+    for(int i = 0; i < D; ++i) {
+      const double d = (std::max)({0.0, lo[i] - q.centre[i], q.centre[i] - hi[i]});
+      squared_distance += d * d;
+    }
+    return squared_distance <= q.squared_radius * (1 + 1e-9);
+  }
 
   std::vector<std::uint32_t> ids_;
   std::vector<Coords> leaf_lo_, leaf_hi_;
@@ -117,18 +132,19 @@ private:
   std::size_t first_leaf_ = 1;
 };
 
-// An axis-aligned box that surely contains the ball centred at the midpoint of `pq` with radius
-// `radius_factor * |pq|`, computed in floating point with enough slack for every rounding step
-// (relative 1e-12 plus the rounding of the centre), from enclosing intervals of the coordinates.
+// A query ball (and its box) that surely contains the ball centred at the midpoint of `pq` with
+// radius `radius_factor * |pq|`, computed in floating point with enough slack for every rounding
+// step (relative 1e-12 plus the rounding of the centre), from enclosing intervals of the coordinates.
 // The β-lune lies in the ball of radius sqrt(2β-1)/2 · |pq| around the midpoint.
 template <int D>
-typename Box_hierarchy<D>::Box
-enclosing_box_of_midpoint_ball(const std::array<double, D>& p_lo, const std::array<double, D>& p_hi,
+typename Box_hierarchy<D>::Query
+query_of_midpoint_ball(const std::array<double, D>& p_lo, const std::array<double, D>& p_hi,
                                const std::array<double, D>& q_lo, const std::array<double, D>& q_hi,
                                double radius_factor)
 {
-  typename Box_hierarchy<D>::Box box;
-  double sum = 0, max_diff = 0;
+  typename Box_hierarchy<D>::Query query;
+  typename Box_hierarchy<D>::Box& box = query.box;
+  double sum = 0, max_diff = 0, max_slack = 0;
   for(int i = 0; i < D; ++i) {
     const double lo = (std::min)(p_lo[i], q_lo[i]), hi = (std::max)(p_hi[i], q_hi[i]);
     const double diff = hi - lo; // >= |p_i - q_i|, up to one rounding
@@ -148,8 +164,12 @@ enclosing_box_of_midpoint_ball(const std::array<double, D>& p_lo, const std::arr
                          + 4 * std::numeric_limits<double>::denorm_min();
     box.lo[i] = centre - slack;
     box.hi[i] = centre + slack;
+    query.centre[i] = centre;
+    max_slack = (std::max)(max_slack, slack);
   }
-  return box;
+  query.use_ball = max_slack > 1e-140 && max_slack < 1e140;
+  query.squared_radius = max_slack * max_slack;
+  return query;
 }
 
 } // namespace internal

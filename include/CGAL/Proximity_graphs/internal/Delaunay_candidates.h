@@ -104,7 +104,10 @@ private:
 
   static std::uint32_t id_of(const Cell& c, int i) { return std::uint32_t(c->vertex(i)->info()); }
 
-  std::uint8_t ring_flags(const std::uint32_t* ids, int a, int b) const
+  // Ring tests of edge (a, b) of a cell against the cell's other vertices. `squared[a][b]` holds
+  // the rounded squared edge lengths of the cell when the squared-length filter applies: every
+  // test is then a few additions, and the exact test runs only when they cannot decide.
+  std::uint8_t ring_flags(const std::uint32_t* ids, int a, int b, const double (*squared)[D + 1]) const
   {
     std::uint8_t f = 0;
     const Point& p = points_[ids[a]];
@@ -112,8 +115,18 @@ private:
     for(int k = 0; k <= D; ++k) {
       if(k == a || k == b) continue;
       const Point& v = points_[ids[k]];
-      if(ball_ != nullptr && !(f & killed_by_ball) && ball_->kills_gabriel(p, q, v)) f |= killed_by_ball;
-      if(lune_ != nullptr && !(f & killed_by_lune) && lune_->kills_lune(p, q, v)) f |= killed_by_lune;
+      if(ball_ != nullptr && !(f & killed_by_ball)) {
+        int kill = -1;
+        if constexpr(Exact_tests<GT, D>::has_squared_length_filter)
+          kill = ball_->gabriel_from_squared_lengths(squared[a][b], squared[a][k], squared[b][k]);
+        if(kill == 1 || (kill == -1 && ball_->kills_gabriel(p, q, v))) f |= killed_by_ball;
+      }
+      if(lune_ != nullptr && !(f & killed_by_lune)) {
+        int kill = -1;
+        if constexpr(Exact_tests<GT, D>::has_squared_length_filter)
+          kill = lune_->lune_from_squared_lengths(squared[a][b], squared[a][k], squared[b][k]);
+        if(kill == 1 || (kill == -1 && lune_->kills_lune(p, q, v))) f |= killed_by_lune;
+      }
     }
     return f;
   }
@@ -173,11 +186,19 @@ private:
     // entry = (larger id << 2) | ring flags
     std::vector<std::uint32_t> entries(start[m]);
     auto fill_cells = [&](std::size_t begin, std::size_t end, auto&& next_slot) {
+      const bool ring_tests = (ball_ != nullptr || lune_ != nullptr);
+      double squared[D + 1][D + 1];
       for(std::size_t k = begin; k < end; ++k) {
         const std::uint32_t* ids = cell_ids.data() + k * (D + 1);
+        if constexpr(Exact_tests<GT, D>::has_squared_length_filter)
+          if(ring_tests)
+            for(int a = 0; a <= D; ++a)
+              for(int b = a + 1; b <= D; ++b)
+                squared[a][b] = squared[b][a] =
+                  Exact_tests<GT, D>::squared_length(points_[ids[a]], points_[ids[b]]);
         for(int a = 0; a <= D; ++a)
           for(int b = a + 1; b <= D; ++b) {
-            const std::uint8_t f = (ball_ || lune_) ? ring_flags(ids, a, b) : std::uint8_t(0);
+            const std::uint8_t f = ring_tests ? ring_flags(ids, a, b, squared) : std::uint8_t(0);
             const std::uint32_t lo = (std::min)(ids[a], ids[b]), hi = (std::max)(ids[a], ids[b]);
             entries[next_slot(lo)] = (hi << 2) | f;
           }

@@ -17,6 +17,7 @@
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
+#include <CGAL/spatial_sort.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
@@ -27,7 +28,7 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
-// Local vertex ids: positions of the sites in Hilbert order, stored as the vertices' info.
+// Local vertex ids: positions of the sites along a Hilbert curve, stored as the vertices' info.
 typedef std::uint32_t Local_id;
 
 // What the dimension-generic code needs from one ambient dimension: the point type, the
@@ -48,12 +49,15 @@ struct Dimension_tools<GT, 2>
   static bool less(const GT& gt, const Point& a, const Point& b) { return gt.less_xy_2_object()(a, b); }
   static bool equal(const GT& gt, const Point& a, const Point& b) { return gt.equal_2_object()(a, b); }
 
-  static void hilbert_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts)
+  // Orders ids along a Hilbert curve (`brio`: CGAL's biased randomized insertion order, rounds
+  // of Hilbert-sorted random subsets, which builds a triangulation faster than one curve).
+  static void spatial_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts, bool brio)
   {
     typedef typename CGAL::Pointer_property_map<Point>::const_type Map;
     CGAL::Spatial_sort_traits_adapter_2<GT, Map> traits(CGAL::make_property_map(pts), gt);
     std::vector<std::size_t> keys(ids.begin(), ids.end()); // the adapter's key type
-    CGAL::hilbert_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
+    if(brio) CGAL::spatial_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
+    else CGAL::hilbert_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
     std::copy(keys.begin(), keys.end(), ids.begin());
   }
 
@@ -88,12 +92,15 @@ struct Dimension_tools<GT, 3>
   static bool less(const GT& gt, const Point& a, const Point& b) { return gt.less_xyz_3_object()(a, b); }
   static bool equal(const GT& gt, const Point& a, const Point& b) { return gt.equal_3_object()(a, b); }
 
-  static void hilbert_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts)
+  // Orders ids along a Hilbert curve (`brio`: CGAL's biased randomized insertion order, rounds
+  // of Hilbert-sorted random subsets, which builds a triangulation faster than one curve).
+  static void spatial_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts, bool brio)
   {
     typedef typename CGAL::Pointer_property_map<Point>::const_type Map;
     CGAL::Spatial_sort_traits_adapter_3<GT, Map> traits(CGAL::make_property_map(pts), gt);
     std::vector<std::size_t> keys(ids.begin(), ids.end()); // the adapter's key type
-    CGAL::hilbert_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
+    if(brio) CGAL::spatial_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
+    else CGAL::hilbert_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
     std::copy(keys.begin(), keys.end(), ids.begin());
   }
 

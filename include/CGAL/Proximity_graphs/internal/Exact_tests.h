@@ -94,7 +94,54 @@ public:
     return side == ON_BOUNDED_SIDE || (closed_ && side == ON_BOUNDARY);
   }
 
+  // The same two tests from the rounded squared lengths of the triangle pqv (as computed by
+  // `squared_length()`), which a triangulation cell provides for all its edges at once:
+  // 2 (v-p).(v-q) = |pv|^2 + |qv|^2 - |pq|^2 and 2 (v-p).(q-p) = |pv|^2 + |pq|^2 - |qv|^2.
+  // Returns 1 (v removes pq), 0 (it does not), or -1 when rounding leaves the answer open and
+  // the exact test must decide. Each squared length errs by at most (D+2)·2^-53 relatively; a
+  // linear combination then errs by less than 2e-15 times the sum of its absolute terms.
+  static constexpr bool has_squared_length_filter = use_static_filter;
+
+  template <class P = Point>
+  static double squared_length(const P& p, const P& q)
+  {
+    double s = 0;
+    for(int i = 0; i < D; ++i) {
+      const double d = p.cartesian(i) - q.cartesian(i);
+      s += d * d;
+    }
+    return s;
+  }
+
+  int gabriel_from_squared_lengths(double pq, double pv, double qv) const
+  {
+    if(!squared_lengths_safe(pq, pv, qv)) return -1;
+    const double value = pv + qv - pq; // sign of (v-p).(v-q)
+    const double bound = 2e-15 * (pv + qv + pq);
+    if(value > bound) return 0;
+    if(value < -bound) return 1;
+    return -1;
+  }
+
+  int lune_from_squared_lengths(double pq, double pv, double qv) const
+  {
+    if(!beta_static_ok_ || !squared_lengths_safe(pq, pv, qv)) return -1;
+    // 2 (beta (v-p).(q-p) - |pv|^2) = beta (pv + pq - qv) - 2 pv, and symmetrically for q
+    const double b = beta_;
+    const double in_p = b * (pv + pq - qv) - 2 * pv, bound_p = 2e-15 * (b * (pv + pq + qv) + 2 * pv);
+    if(in_p < -bound_p) return 0;
+    const double in_q = b * (qv + pq - pv) - 2 * qv, bound_q = 2e-15 * (b * (pv + pq + qv) + 2 * qv);
+    if(in_q < -bound_q) return 0;
+    if(in_p > bound_p && in_q > bound_q) return 1;
+    return -1;
+  }
+
 private:
+  static bool squared_lengths_safe(double a, double b, double c)
+  {
+    return a > 1e-280 && b > 1e-280 && c > 1e-280 && a < 1e280 && b < 1e280 && c < 1e280;
+  }
+
   // Certified sign of beta (v-a).(b-a) - |v-a|^2: +1 or -1, or 0 when the filter cannot decide.
   int lune_term_sign(const Point& a, const Point& b, const Point& v) const
   {

@@ -15,7 +15,6 @@
 #include <CGAL/Proximity_graphs/internal/Exact_tests.h>
 #include <CGAL/Proximity_graphs/internal/kruskal.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
-#include <CGAL/Proximity_graphs/internal/radix_sort.h>
 
 #include <CGAL/Interval_nt.h>
 
@@ -96,12 +95,14 @@ public:
 
   // β-skeleton for β > 1 (β = 2: relative neighbourhood graph). Either policy gives a subgraph of
   // GG(closed), hence of the triangulation: candidates are the triangulation edges that survive
-  // the closed ball test and the lune test of their ring; each survivor is confirmed by a search
-  // of its lune over all points (ring vertices are not enough, see DESIGN's counterexample).
+  // the lune test of their ring; each survivor is confirmed by a search of its lune over all
+  // points (ring vertices are not enough: a lune reaches beyond them, even in general position).
+  // No separate ball test is needed: for β > 1 every point of the closed diametral ball other
+  // than p and q lies strictly inside the lune, so the lune test removes whatever it would.
   std::vector<Edge> lune_graph(const FT& beta, Neighborhood policy) const
   {
-    const Tests ball(gt_, Neighborhood::closed), lune(gt_, policy, beta);
-    const auto cand = candidates(&ball, &lune, false);
+    const Tests lune(gt_, policy, beta);
+    const auto cand = candidates(nullptr, &lune, false);
     std::vector<Local_edge> to_search;
     cand.for_each_edge([&](Local_id i, Local_id j, std::uint8_t f) {
       if(f == 0) to_search.emplace_back(i, j);
@@ -112,14 +113,14 @@ public:
     return to_input_edges(to_search);
   }
 
-  // Euclidean minimum spanning tree. MST ⊆ RNG(open) ⊆ GG(closed), and removing an edge that has
-  // a witness in its open lune or closed diametral ball never removes a tree edge (under the
-  // total order by length then index pair, both witnessed shorter edges come first), so Kruskal
-  // runs on the ring survivors without any search.
+  // Euclidean minimum spanning tree. MST ⊆ RNG(open): removing an edge pq that has a witness v in
+  // its open lune never removes a tree edge (pv and qv are strictly shorter, so they come first
+  // in the total order by length then index pair and already connect p and q), so Kruskal runs on
+  // the triangulation edges that survive the ring's lune test, without any search.
   std::vector<Edge> minimum_spanning_tree() const
   {
-    const Tests ball(gt_, Neighborhood::closed), lune(gt_, Neighborhood::open, FT(2));
-    const auto cand = candidates(&ball, &lune, false);
+    const Tests lune(gt_, Neighborhood::open, FT(2));
+    const auto cand = candidates(nullptr, &lune, false);
     std::vector<Local_edge> edges;
     cand.for_each_edge([&](Local_id i, Local_id j, std::uint8_t f) {
       if(f == 0) edges.emplace_back(i, j);
@@ -174,8 +175,7 @@ private:
       for(std::size_t k = begin; k < end; ++k) {
         const Local_id a = pairs[k].first, b = pairs[k].second;
         const auto pa = intervals(a), pb = intervals(b);
-        const auto query = enclosing_box_of_midpoint_ball<D>(pa.first, pa.second, pb.first, pb.second,
-                                                               radius_factor);
+        const auto query = query_of_midpoint_ball<D>(pa.first, pa.second, pb.first, pb.second, radius_factor);
         const Point& p = points_[a];
         const Point& q = points_[b];
         keep[k] = !boxes.find_any(query, [&](Local_id v) {
@@ -189,27 +189,31 @@ private:
     pairs.resize(out);
   }
 
-  // Edges as 64-bit keys (i << 32 | j), radix-sorted: several times faster than sorting pairs.
+  // Input-index edges in ascending order: bucket the edges by their smaller index (one counting
+  // pass), then sort each small bucket; cheaper than a global sort of millions of pairs.
   std::vector<Edge> to_input_edges(const std::vector<Local_edge>& local) const
   {
-    std::vector<Edge> edges;
-    edges.reserve(local.size());
-    if(input_index_.size() < (std::size_t(1) << 32)) {
-      std::vector<std::uint64_t> keys;
-      keys.reserve(local.size());
+    std::size_t n = 0;
+    for(std::size_t i : input_index_) n = (std::max)(n, i + 1);
+    std::vector<std::size_t> start(n + 1, 0);
+    for(const Local_edge& e : local)
+      ++start[(std::min)(input_index_[e.first], input_index_[e.second]) + 1];
+    for(std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<std::size_t> second(local.size());
+    {
+      std::vector<std::size_t> cursor(start.begin(), start.end() - 1);
       for(const Local_edge& e : local) {
-        const std::uint64_t i = input_index_[e.first], j = input_index_[e.second];
-        keys.push_back(i < j ? (i << 32 | j) : (j << 32 | i));
+        const std::size_t i = input_index_[e.first], j = input_index_[e.second];
+        second[cursor[(std::min)(i, j)]++] = (std::max)(i, j);
       }
-      radix_sort(keys);
-      for(std::uint64_t k : keys) edges.emplace_back(std::size_t(k >> 32), std::size_t(k & 0xffffffffu));
-      return edges;
     }
-    for(const Local_edge& e : local) {
-      const std::size_t i = input_index_[e.first], j = input_index_[e.second];
-      edges.emplace_back((std::min)(i, j), (std::max)(i, j));
-    }
-    std::sort(edges.begin(), edges.end());
+    std::vector<Edge> edges(local.size());
+    for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t i = begin; i < end; ++i) {
+        std::sort(second.begin() + start[i], second.begin() + start[i + 1]);
+        for(std::size_t k = start[i]; k < start[i + 1]; ++k) edges[k] = Edge(i, second[k]);
+      }
+    });
     return edges;
   }
 

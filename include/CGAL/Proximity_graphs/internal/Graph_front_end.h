@@ -117,7 +117,7 @@ OutputIterator graph_of_points(const PointRange& range, Graph_kind kind,
   for(const auto& g : sites.duplicate_groups) *groups_out++ = g;
 
   std::vector<Local_id> ids(sites.size());
-  std::iota(ids.begin(), ids.end(), Local_id(0)); // already in Hilbert order
+  std::iota(ids.begin(), ids.end(), Local_id(0)); // sites are numbered in Hilbert order
   const Graph_builder<ConcurrencyTag, GT, D> builder(gt, dt, sites.points, sites.input_index, ids);
   for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), beta)) *out++ = e;
   return out;
@@ -151,7 +151,7 @@ OutputIterator graph_of_triangulation(const Triangulation& dt, Graph_kind kind, 
     points[v->info()] = v->point();
     ids.push_back(Local_id(v->info()));
   }
-  Dimension_tools<GT, D>::hilbert_sort(gt, ids, points);
+  Dimension_tools<GT, D>::spatial_sort(gt, ids, points, false); // for the search structure
   const Graph_builder<ConcurrencyTag, GT, D, Triangulation> builder(gt, dt, points, input_index, ids);
   for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), typename GT::FT(beta))) *out++ = e;
   return out;
