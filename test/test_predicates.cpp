@@ -99,6 +99,7 @@ TEST_CASE("semi-static filter of the kill tests agrees with the exact predicates
   std::mt19937_64 rng(777);
   std::uniform_int_distribution<int> small(-4, 4);
   std::uniform_int_distribution<int> exponent(-500, 500);
+  std::size_t decided = 0, undecided = 0;
   for(PG::Neighborhood policy : {PG::Neighborhood::open, PG::Neighborhood::closed})
     for(double beta : {1.0, 2.0, 1.75}) {
       const PG::internal::Exact_tests<PG::Proximity_graph_traits_3<K>, 3> fast(PG::Proximity_graph_traits_3<K>(), policy, beta);
@@ -113,6 +114,17 @@ TEST_CASE("semi-static filter of the kill tests agrees with the exact predicates
         const EK::Point_3 ep(c[0], c[1], c[2]), eq(c[3], c[4], c[5]), ev(c[6], c[7], c[8]);
         REQUIRE(fast.kills_gabriel(p, q, v) == exact.kills_gabriel(ep, eq, ev));
         REQUIRE(fast.kills_lune(p, q, v) == exact.kills_lune(ep, eq, ev));
+        // the squared-length form used on triangulation cells: when it decides, it is right
+        typedef PG::internal::Exact_tests<PG::Proximity_graph_traits_3<K>, 3> Fast;
+        const double pq = Fast::squared_length(p, q), pv = Fast::squared_length(p, v), qv = Fast::squared_length(q, v);
+        const int g = fast.gabriel_from_squared_lengths(pq, pv, qv);
+        if(g != -1) REQUIRE((g == 1) == exact.kills_gabriel(ep, eq, ev));
+        const int l = fast.lune_from_squared_lengths(pq, pv, qv);
+        if(l != -1) REQUIRE((l == 1) == exact.kills_lune(ep, eq, ev));
+        decided += (g != -1) + (l != -1);
+        undecided += (g == -1) + (l == -1);
       }
     }
+  CHECK(decided > 50000);  // the filter decides most cases...
+  CHECK(undecided > 1000); // ...and the inputs reach its boundary cases
 }

@@ -27,6 +27,9 @@
 #include <CGAL/tags.h>
 
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <charconv>
@@ -740,6 +743,13 @@ inline int main_impl(int argc, char** argv)
 int main(int argc, char** argv)
 {
   using namespace pg_cli;
+#ifdef __GLIBC__
+  // One large computation per process: keep freed memory in the heap for the next phase instead
+  // of returning it to the system and faulting it in again (measured: 20% of the filter time on
+  // 10^6 3D points goes to page faults otherwise).
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, -1);
+#endif
   try {
     return main_impl(argc, argv);
   } catch(const Cli_error& e) {
