@@ -165,6 +165,20 @@ TEST_CASE("existing triangulations", "[api]")
   e.clear();
   PG::delaunay_graph(dt2, std::back_inserter(e));
   CHECK(e == PG::make_delaunay_graph(p2).edges);
+
+  // an exact rational beta on an exact kernel's triangulation
+  typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, EK> EVb;
+  typedef CGAL::Delaunay_triangulation_2<EK, CGAL::Triangulation_data_structure_2<EVb>> EDT2;
+  std::vector<std::pair<EK::Point_2, std::size_t>> ew;
+  std::vector<EK::Point_2> ep;
+  for(std::size_t i = 0; i < 200; ++i) {
+    ep.emplace_back(p2[i].x(), p2[i].y());
+    ew.emplace_back(ep.back(), i);
+  }
+  const EDT2 edt(ew.begin(), ew.end());
+  e.clear();
+  PG::beta_skeleton(edt, EK::FT(4) / 3, std::back_inserter(e));
+  CHECK(e == PG::make_beta_skeleton(ep, EK::FT(4) / 3).edges);
 }
 
 TEST_CASE("duplicates are merged onto the lowest index, or rejected", "[api]")

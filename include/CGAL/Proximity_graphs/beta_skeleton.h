@@ -105,9 +105,9 @@ building one. Its vertex base must store a `std::size_t` info (for example
 are reported with. Points the triangulation merged as duplicates are simply absent.
 The named parameters `geom_traits` and `neighborhood` apply.
 */
-template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, class OutputIterator,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, class FT, class OutputIterator,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
-OutputIterator beta_skeleton(const CGAL::Delaunay_triangulation_2<Traits, Tds>& triangulation, double beta, OutputIterator out,
+OutputIterator beta_skeleton(const CGAL::Delaunay_triangulation_2<Traits, Tds>& triangulation, const FT& beta, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
   return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::lune,
@@ -116,10 +116,10 @@ OutputIterator beta_skeleton(const CGAL::Delaunay_triangulation_2<Traits, Tds>& 
 
 /// \ingroup PkgProximityGraphsRef
 /// The same as the previous function, for a `CGAL::Delaunay_triangulation_3`.
-template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, class Location_policy,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, class Location_policy, class FT,
           class OutputIterator, class NamedParameters = CGAL::parameters::Default_named_parameters>
 OutputIterator beta_skeleton(const CGAL::Delaunay_triangulation_3<Traits, Tds, Location_policy>& triangulation,
-          double beta, OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
+          const FT& beta, OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
 {
   return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::lune,
                                                           beta, out, np);

@@ -124,8 +124,8 @@ OutputIterator graph_of_points(const PointRange& range, Graph_kind kind,
 }
 
 // The same on an existing triangulation whose vertex infos are the indices to report.
-template <class ConcurrencyTag, class Triangulation, class OutputIterator, class NP>
-OutputIterator graph_of_triangulation(const Triangulation& dt, Graph_kind kind, double beta,
+template <class ConcurrencyTag, class Triangulation, class Beta, class OutputIterator, class NP>
+OutputIterator graph_of_triangulation(const Triangulation& dt, Graph_kind kind, const Beta& beta_value,
                                       OutputIterator out, const NP& np)
 {
   typedef typename Triangulation::Point Point;
@@ -134,6 +134,7 @@ OutputIterator graph_of_triangulation(const Triangulation& dt, Graph_kind kind, 
   typedef std::conditional_t<D == 2, Proximity_graph_traits_2<Kernel>, Proximity_graph_traits_3<Kernel>> Default_traits;
   typedef typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t, NP,
                                                              Default_traits>::type GT;
+  const typename GT::FT beta(beta_value);
   if(kind == Graph_kind::lune) check_beta(beta);
   const GT gt = parameters::choose_parameter<GT>(parameters::get_parameter(np, CGAL::internal_np::geom_traits));
 
@@ -153,7 +154,7 @@ OutputIterator graph_of_triangulation(const Triangulation& dt, Graph_kind kind, 
   }
   Dimension_tools<GT, D>::spatial_sort(gt, ids, points, false); // for the search structure
   const Graph_builder<ConcurrencyTag, GT, D, Triangulation> builder(gt, dt, points, input_index, ids);
-  for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), typename GT::FT(beta))) *out++ = e;
+  for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), beta)) *out++ = e;
   return out;
 }
 
