@@ -10,7 +10,7 @@ out="$root_dir/demo-output"
 mkdir -p "$out"
 
 graphs=("delaunay" "delaunay-triangulation" "gabriel" "gabriel --closed" "rng" "beta --beta 1.5" "beta --beta 3" "mst")
-printf '\n%-10s %-26s %8s %8s %9s  %s\n' "input" "graph" "points" "edges" "seconds" "file"
+printf '\n%-18s %-26s %8s %8s %9s  %s\n' "input" "graph" "points" "edges" "seconds" "file"
 for input in "$root_dir/data/clusters_2d.txt" "$root_dir/data/linked_rings_3d.txt"; do
   name=$(basename "$input" .txt)
   points=$(grep -cvE '^\s*(#|$)' "$input")
@@ -24,7 +24,7 @@ for input in "$root_dir/data/clusters_2d.txt" "$root_dir/data/linked_rings_3d.tx
     "$pg" "${args[@]}" --quiet --format "$format" -o "$file" "$input"
     end=$(date +%s.%N)
     edges=$(wc -l < "$out/${name}_${tag}.edges")
-    printf '%-10s %-26s %8s %8s %9.3f  %s\n' "${name%%_*}" "$g" "$points" "$edges" \
+    printf '%-18s %-26s %8s %8s %9.3f  %s\n' "$name" "$g" "$points" "$edges" \
       "$(awk -v a="$start" -v b="$end" 'BEGIN { print (b - a) / 2 }')" "${file#$root_dir/}"
   done
 done
