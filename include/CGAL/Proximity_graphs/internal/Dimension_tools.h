@@ -53,6 +53,7 @@ struct Dimension_tools<GT, 2>
   // of Hilbert-sorted random subsets, which builds a triangulation faster than one curve).
   static void spatial_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts, bool brio)
   {
+    if(ids.size() < 2) return; // (make_property_map needs a non-empty vector)
     typedef typename CGAL::Pointer_property_map<Point>::const_type Map;
     CGAL::Spatial_sort_traits_adapter_2<GT, Map> traits(CGAL::make_property_map(pts), gt);
     std::vector<std::size_t> keys(ids.begin(), ids.end()); // the adapter's key type
@@ -96,6 +97,7 @@ struct Dimension_tools<GT, 3>
   // of Hilbert-sorted random subsets, which builds a triangulation faster than one curve).
   static void spatial_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts, bool brio)
   {
+    if(ids.size() < 2) return; // (make_property_map needs a non-empty vector)
     typedef typename CGAL::Pointer_property_map<Point>::const_type Map;
     CGAL::Spatial_sort_traits_adapter_3<GT, Map> traits(CGAL::make_property_map(pts), gt);
     std::vector<std::size_t> keys(ids.begin(), ids.end()); // the adapter's key type
