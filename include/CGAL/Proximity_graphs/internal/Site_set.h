@@ -50,8 +50,9 @@ bool has_finite_coordinates(const Point& p)
 }
 
 // Reads the range through the point map, rejects non-finite coordinates, and triangulates the
-// points in CGAL's spatial-sort order (measured 20% faster to insert than one Hilbert curve), each
-// insertion hinted by the previous vertex. The triangulation's exact point location finds coincident points: they form one site,
+// points in CGAL's spatial-sort order (measured 20% faster to insert than one Hilbert curve; its
+// shuffle has a fixed seed, so the result is deterministic), each insertion hinted by the previous
+// vertex. The triangulation's exact point location finds coincident points: they form one site,
 // recorded under the lowest input index of the group.
 template <class GT, int D, class PointRange, class PointMap>
 Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap point_map, const GT& gt,
