@@ -75,17 +75,7 @@ Required by `DelaunayTriangulationTraits_2` already.
 */
 typedef unspecified_type Side_of_oriented_circle_2;
 
-/*!
-a predicate object that must provide `bool operator()(const Point_2& p, const Point_2& q)`,
-the lexicographic order on the coordinates. Used to sort the input and find coincident points.
-*/
-typedef unspecified_type Less_xy_2;
 
-/*!
-a predicate object that must provide `bool operator()(const Point_2& p, const Point_2& q)`,
-which tells whether `p` and `q` coincide.
-*/
-typedef unspecified_type Equal_2;
 
 /// @}
 
@@ -104,11 +94,7 @@ Compare_distance_2 compare_distance_2_object() const;
 /// returns a `Side_of_oriented_circle_2` object
 Side_of_oriented_circle_2 side_of_oriented_circle_2_object() const;
 
-/// returns a `Less_xy_2` object
-Less_xy_2 less_xy_2_object() const;
 
-/// returns an `Equal_2` object
-Equal_2 equal_2_object() const;
 
 /// @}
 

@@ -84,17 +84,7 @@ groups of its faces. Required by `DelaunayTriangulationTraits_3` already.
 */
 typedef unspecified_type Coplanar_side_of_bounded_circle_3;
 
-/*!
-a predicate object that must provide `bool operator()(const Point_3& p, const Point_3& q)`,
-the lexicographic order on the coordinates. Used to sort the input and find coincident points.
-*/
-typedef unspecified_type Less_xyz_3;
 
-/*!
-a predicate object that must provide `bool operator()(const Point_3& p, const Point_3& q)`,
-which tells whether `p` and `q` coincide.
-*/
-typedef unspecified_type Equal_3;
 
 /// @}
 
@@ -116,11 +106,7 @@ Side_of_oriented_sphere_3 side_of_oriented_sphere_3_object() const;
 /// returns a `Coplanar_side_of_bounded_circle_3` object
 Coplanar_side_of_bounded_circle_3 coplanar_side_of_bounded_circle_3_object() const;
 
-/// returns a `Less_xyz_3` object
-Less_xyz_3 less_xyz_3_object() const;
 
-/// returns an `Equal_3` object
-Equal_3 equal_3_object() const;
 
 /// @}
 

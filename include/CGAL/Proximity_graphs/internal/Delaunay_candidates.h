@@ -40,10 +40,6 @@ enum Ring_flag : std::uint8_t { killed_by_ball = 1, killed_by_lune = 2 };
 template <class GT, int D>
 struct Delaunay_candidates
 {
-  typedef Dimension_tools<GT, D> Tools;
-  typedef typename Tools::Point Point;
-  typedef typename Tools::Triangulation Triangulation;
-
   bool full_dimensional = false;
   std::vector<std::size_t> offsets{0}; // neighbours of i: neighbors[offsets[i] .. offsets[i+1])
   std::vector<Local_id> neighbors;
@@ -51,8 +47,6 @@ struct Delaunay_candidates
   // Vertex sets (sorted) of the Delaunay cells made of more than one triangulation cell, i.e. of
   // groups of adjacent cells with one common empty circumsphere.
   std::vector<std::vector<Local_id>> cospherical_groups;
-
-  std::size_t number_of_edges() const { return neighbors.size(); }
 
   template <class F> // f(i, j, flags) for every edge, i < j
   void for_each_edge(const F& f) const

@@ -46,9 +46,6 @@ struct Dimension_tools<GT, 2>
   typedef CGAL::Delaunay_triangulation_2<GT, Tds> Triangulation;
   typedef typename Triangulation::Face_handle Cell_handle;
 
-  static bool less(const GT& gt, const Point& a, const Point& b) { return gt.less_xy_2_object()(a, b); }
-  static bool equal(const GT& gt, const Point& a, const Point& b) { return gt.equal_2_object()(a, b); }
-
   // Orders ids along a Hilbert curve (`brio`: CGAL's biased randomized insertion order, rounds
   // of Hilbert-sorted random subsets, which builds a triangulation faster than one curve).
   static void spatial_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts, bool brio)
@@ -89,9 +86,6 @@ struct Dimension_tools<GT, 3>
   typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
   typedef CGAL::Delaunay_triangulation_3<GT, Tds> Triangulation;
   typedef typename Triangulation::Cell_handle Cell_handle;
-
-  static bool less(const GT& gt, const Point& a, const Point& b) { return gt.less_xyz_3_object()(a, b); }
-  static bool equal(const GT& gt, const Point& a, const Point& b) { return gt.equal_3_object()(a, b); }
 
   // Orders ids along a Hilbert curve (`brio`: CGAL's biased randomized insertion order, rounds
   // of Hilbert-sorted random subsets, which builds a triangulation faster than one curve).

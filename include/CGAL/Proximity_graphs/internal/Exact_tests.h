@@ -52,8 +52,6 @@ public:
       beta_static_ok_ = (beta_ >= 1 && beta_ <= 1e20);
   }
 
-  bool closed() const { return closed_; }
-  const FT& beta() const { return beta_; }
 
   // Does `v` lie in the diametral ball of `pq` (policy applied)? `v` must differ from `p` and `q`.
   bool kills_gabriel(const Point& p, const Point& q, const Point& v) const

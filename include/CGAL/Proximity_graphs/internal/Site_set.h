@@ -19,7 +19,6 @@
 #include <limits>
 #include <numeric>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace CGAL {
