@@ -16,3 +16,7 @@
 #include <CGAL/Proximity_graphs/shortest_paths.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/unit_disk_graph.h>
+#include <CGAL/Proximity_graphs/Training_set_selection.h>
+#include <CGAL/Proximity_graphs/nearest_neighbor_classifier.h>
+#include <CGAL/Proximity_graphs/training_set_cleaning.h>
+#include <CGAL/Proximity_graphs/training_set_editing.h>

@@ -18,6 +18,7 @@
 // Adding a graph: add an entry to Graph_kind and to graph_table() (with the options that apply to
 // it), and a case to build_graph().
 
+#include "classification_commands.h"
 #include "cli_error.h"
 #include "number_parsing.h"
 #include "output_writers.h"
@@ -256,6 +257,7 @@ inline void print_help(std::FILE* out)
 {
   std::string h;
   h += "Usage: proximity_graph GRAPH [options] INPUT\n"
+       "       proximity_graph edit|clean|classify [options] TRAIN [QUERY]\n"
        "\n"
        "Computes a proximity graph of a set of points and writes its edges: 2D or 3D\n"
        "points for the graphs built on a Delaunay triangulation, points of any\n"
@@ -369,6 +371,7 @@ inline void print_help(std::FILE* out)
        "  proximity_graph udg --radius 0.25 --exact-input points.txt\n"
        "  proximity_graph knn --k 5 --mutual points_5d.txt\n";
   std::fputs(h.c_str(), out);
+  print_classification_help(out);
 }
 
 inline bool parse_format(std::string_view s, Format& f)
@@ -1128,6 +1131,10 @@ int run(const Options& o, Parser parser, Progress& progress)
 
 inline int main_impl(int argc, char** argv)
 {
+  const bool wants_help = std::any_of(argv + 1, argv + argc, [](const char* a) {
+    return std::string_view(a) == "--help" || std::string_view(a) == "-h";
+  });
+  if(argc >= 2 && is_classification_command(argv[1]) && !wants_help) return run_classification_command(argc, argv);
   Options o = parse_command_line(argc, argv);
   if(o.help) {
     print_help(stdout);

@@ -59,6 +59,7 @@ struct Labelled_table
   std::string label_name;
   std::size_t label_column = no_label;
   std::size_t columns = 0;
+  bool has_column_names = false; // a CSV header row or the ARFF declarations named the columns
 
   bool has_labels() const { return label_column != no_label; }
   const double* row(std::size_t i) const { return features.data() + i * dimension; }
@@ -189,6 +190,7 @@ public:
     nominal_ = nominal;
     out_.columns = columns;
     out_.label_column = label;
+    out_.has_column_names = names != nullptr;
     out_.dimension = columns - (label == Labelled_table::no_label ? 0 : 1);
     if(out_.dimension == 0)
       throw Cli_error(name_, line, "the table has no feature column: its only column, " +

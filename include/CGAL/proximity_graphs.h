@@ -18,6 +18,7 @@
 #include <CGAL/Proximity_graphs/Neighborhood.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_2.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_3.h>
+#include <CGAL/Proximity_graphs/Training_set_selection.h>
 #include <CGAL/Proximity_graphs/beta_skeleton.h>
 #include <CGAL/Proximity_graphs/boost_graph.h>
 #include <CGAL/Proximity_graphs/delaunay_graph.h>
@@ -28,10 +29,13 @@
 #include <CGAL/Proximity_graphs/function_objects.h>
 #include <CGAL/Proximity_graphs/gabriel_graph.h>
 #include <CGAL/Proximity_graphs/k_nearest_neighbor_graph.h>
+#include <CGAL/Proximity_graphs/nearest_neighbor_classifier.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 #include <CGAL/Proximity_graphs/relative_neighborhood_graph.h>
 #include <CGAL/Proximity_graphs/shortest_paths.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
+#include <CGAL/Proximity_graphs/training_set_cleaning.h>
+#include <CGAL/Proximity_graphs/training_set_editing.h>
 #include <CGAL/Proximity_graphs/unit_disk_graph.h>
 
 #endif // CGAL_PROXIMITY_GRAPHS_H

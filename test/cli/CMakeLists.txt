@@ -60,7 +60,13 @@ set(PROXIMITY_GRAPH_CLI_TEST_CASES
   failed_run_leaves_no_file
   help
   sample_data_2d
-  sample_data_3d)
+  sample_data_3d
+  edit_line
+  edit_output_csv
+  clean_line
+  classify_line
+  training_sets_bundled
+  bad_training_sets)
 
 foreach(case IN LISTS PROXIMITY_GRAPH_CLI_TEST_CASES)
   add_test(NAME cli.${case}

@@ -1034,6 +1034,135 @@ case_sample_data_3d() {
 }
 
 # ---------------------------------------------------------------------------------------------
+# Training sets: edit, clean, classify
+
+# Six samples on a line: 0..2 labelled a, 3..5 labelled b. Every graph links consecutive samples,
+# so editing keeps the two samples at the class boundary.
+make_line_train() {
+  printf 'x,y,label\n0,0,a\n1,0,a\n2,0,a\n3,0,b\n4,0,b\n5,0,b\n' >line_train.csv
+}
+# Nine samples on a line, sample 2 mislabelled: a a b a a b b b b.
+make_noisy_train() {
+  printf '0,0,a\n1,0,a\n2,0,b\n3,0,a\n4,0,a\n5,0,b\n6,0,b\n7,0,b\n8,0,b\n' >noisy_train.csv
+}
+
+case_edit_line() {
+  make_line_train
+  for g in delaunay gabriel rng; do
+    run edit --graph $g line_train.csv
+    expect_rc 0 || return
+    expect_out '2\n3\n' || return
+  done
+  run edit --graph gabriel --quiet line_train.csv
+  expect_out '2\n3\n' && expect_empty_stderr
+  # Wilson, k = 3: sample 3's nearest others are 2 and 4 (distance 1), then 1 and 5 (distance 2,
+  # the lower index first), so a wins 2 to 1 and sample 3 goes; sample 2 keeps a the same way.
+  run edit --graph wilson line_train.csv
+  expect_rc 0 && expect_out '0\n1\n2\n4\n5\n'
+}
+
+case_edit_output_csv() {
+  make_line_train
+  run edit --graph delaunay --output-csv kept.csv line_train.csv
+  expect_rc 0 || return
+  [ ! -s out ] || fail "output on stdout with --output-csv"
+  printf 'x,y,label\n2,0,a\n3,0,b\n' >expected
+  cmp -s kept.csv expected || fail "unexpected CSV: $(tr '\n' ',' <kept.csv)"
+  # Without a header, none is written; the label stays in its column.
+  printf '0,a,0\n1,a,0\n2,b,0\n3,b,0\n' >label_first.csv
+  run edit --graph gabriel --label-column 1 --output-csv kept.csv label_first.csv
+  expect_rc 0 || return
+  printf '1,a,0\n2,b,0\n' >expected
+  cmp -s kept.csv expected || fail "unexpected CSV with --label-column: $(tr '\n' ',' <kept.csv)"
+}
+
+case_clean_line() {
+  make_noisy_train
+  # Sample 2 is outvoted by its two a neighbours; the others have a tie that includes their label.
+  run clean --graph gabriel noisy_train.csv
+  expect_rc 0 || return
+  expect_out '0\n1\n3\n4\n5\n6\n7\n8\n' || return
+  grep -q 'kept 8 of 9 rows' err || fail "no summary on stderr"
+  run clean --graph rng --fraction 2/3 --rounds all noisy_train.csv
+  expect_out '0\n1\n3\n4\n5\n6\n7\n8\n' || return
+  grep -q '2 rounds' err || fail "expected 2 rounds"
+  # With its 2 nearest as neighbours, sample 2 has 2 of 2 votes against it: even fraction 1 marks it.
+  run clean --graph knn --k 2 --fraction 1 noisy_train.csv
+  expect_out '0\n1\n3\n4\n5\n6\n7\n8\n' || return
+  run clean --graph sig --r 1 noisy_train.csv
+  expect_rc 0
+}
+
+case_classify_line() {
+  make_line_train
+  printf '2.4,0\n2.5,0\n2.6,0\n' >queries.csv
+  run classify line_train.csv queries.csv
+  expect_rc 0 || return
+  # 2.5 is as near to sample 2 (a) as to sample 3 (b): the lower index decides.
+  expect_out 'a\na\nb\n' || return
+  run classify --k 3 line_train.csv queries.csv
+  expect_out 'a\na\nb\n' || return
+  # A query with the training columns: its labels are compared on stderr.
+  printf 'x,y,label\n2.6,0,b\n0,0,b\n' >labelled.csv
+  run classify line_train.csv labelled.csv
+  expect_out 'b\na\n' || return
+  grep -q '1 of 2 query labels agree' err || fail "no agreement summary"
+}
+
+case_training_sets_bundled() {
+  run edit --graph gabriel "$DATA/classification/iris.arff"
+  expect_rc 0 || return
+  [ "$(wc -l <out)" -gt 0 ] && [ "$(wc -l <out)" -lt 150 ] || fail "unexpected number of kept rows"
+  sort -n -c out 2>/dev/null || fail "kept rows not ascending"
+  run classify --k 3 "$DATA/classification/iris.csv" "$DATA/classification/iris.csv"
+  expect_rc 0 || return
+  [ "$(wc -l <out)" -eq 150 ] || fail "expected 150 labels"
+  run clean --graph knn --k 5 --fraction 0.5 "$DATA/classification/wine.csv"
+  expect_rc 0 || return
+  [ "$(wc -l <out)" -gt 100 ] || fail "cleaning removed too much"
+}
+
+case_bad_training_sets() {
+  make_line_train
+  printf 'x,y,label\n0,0,a\n1,0,a\n' >one_class.csv
+  run edit --graph gabriel one_class.csv
+  expect_error "proximity_graph: one_class.csv" "at least two classes" || return
+  : >empty.csv
+  run clean --graph gabriel empty.csv
+  expect_error "proximity_graph: empty.csv" "no data rows" || return
+  printf 'x,y,label\n0,0,a\n1,zero,b\n' >bad_number.csv
+  run edit --graph gabriel bad_number.csv
+  expect_error "bad_number.csv:3:" || return
+  run edit --graph gabriel --label-column 7 line_train.csv
+  expect_error "line_train.csv:" "out of range" || return
+  printf '1,2,3,4\n' >wide_query.csv
+  run classify line_train.csv wide_query.csv
+  expect_error "wide_query.csv:1:" || return
+  run classify line_train.csv
+  expect_error "proximity_graph:" "TRAIN and QUERY" || return
+  run classify --k 0 line_train.csv line_train.csv
+  expect_error "proximity_graph:" "--k" || return
+  run classify --k 7 line_train.csv line_train.csv
+  expect_error "proximity_graph: line_train.csv" "exceeds" || return
+  run edit line_train.csv
+  expect_error "proximity_graph:" "--graph" || return
+  run edit --graph sig line_train.csv
+  expect_error "proximity_graph:" "unknown graph" || return
+  run clean --graph gabriel --fraction 1.5 line_train.csv
+  expect_error "proximity_graph:" "between 0 and 1" || return
+  run clean --graph gabriel --fraction half line_train.csv
+  expect_error "proximity_graph:" "--fraction" || return
+  run clean --graph gabriel --rounds 0 line_train.csv
+  expect_error "proximity_graph:" "--rounds" || return
+  run clean --graph sig --r 6 line_train.csv
+  expect_error "proximity_graph: line_train.csv" "6" || return
+  run edit --graph gabriel --unknown line_train.csv
+  expect_error "proximity_graph:" "unknown option" || return
+  run edit --graph gabriel missing.csv
+  expect_error "proximity_graph:" "missing.csv"
+}
+
+# ---------------------------------------------------------------------------------------------
 
 ALL_CASES=$(declare -F | awk '{print $3}' | sed -n 's/^case_//p')
 if [ $# -eq 0 ]; then

@@ -29,10 +29,12 @@ foreach(dim 2 3)
   set_tests_properties(property.${dim}d property.${dim}d.named PROPERTIES LABELS "property;${dim}d" TIMEOUT 600)
 endforeach()
 
-# The radius-based graphs (r-SIG, unit disk graph, k nearest neighbours) in 2D, 3D and 5D, and
-# the lune graphs and the EMST of Point_d in 4, 8 and 16 dimensions (CGAL's dD kernels, which the
-# library target brings Eigen for). One executable each, one CTest test per dimension.
-foreach(spec "test_influence_graphs;influence;2 3 5" "test_properties_dd;dd;4 8 16")
+# The radius-based graphs (r-SIG, unit disk graph, k nearest neighbours) in 2D, 3D and 5D, the
+# lune graphs and the EMST of Point_d in 4, 8 and 16 dimensions, and classification, editing and
+# cleaning in 2D, 3D and 5D (CGAL's dD kernels, which the library target brings Eigen for). One
+# executable each, one CTest test per dimension.
+foreach(spec "test_influence_graphs;influence;2 3 5" "test_properties_dd;dd;4 8 16"
+             "test_classification;classification;2 3 5")
   list(GET spec 0 name)
   list(GET spec 1 label)
   list(GET spec 2 dims)

@@ -157,6 +157,14 @@ public:
     return to_comparison(sign_of([&](const auto& cv) { return squared_distance(cv, p, a) - squared_distance(cv, p, b); }));
   }
 
+  // D(x,a) against D(x,b) for a point x that is not in the set (its d coordinates at `x`).
+  Comparison_result compare_distance_from(const FT* x, std::size_t a, std::size_t b) const
+  {
+    return to_comparison(sign_of([&](const auto& cv) {
+      return squared_distance_of(cv, x, &coordinate(a, 0)) - squared_distance_of(cv, x, &coordinate(b, 0));
+    }));
+  }
+
   // d(p,q) against d(p,wp) + d(q,wq), without square roots: with A = D(p,q), B = D(p,wp),
   // C = D(q,wq) and t = A - B - C, d(p,q) < r_p + r_q iff t < 0 or t^2 < 4BC, and equality iff
   // t >= 0 and t^2 = 4BC.
@@ -235,10 +243,16 @@ private:
   template <class Converter>
   auto squared_distance(const Converter& cv, std::size_t p, std::size_t q) const
   {
-    auto t = cv(coordinate(p, 0)) - cv(coordinate(q, 0));
+    return squared_distance_of(cv, &coordinate(p, 0), &coordinate(q, 0));
+  }
+
+  template <class Converter>
+  auto squared_distance_of(const Converter& cv, const FT* x, const FT* y) const
+  {
+    auto t = cv(x[0]) - cv(y[0]);
     auto s = t * t;
     for(int k = 1; k < d_; ++k) {
-      t = cv(coordinate(p, k)) - cv(coordinate(q, k));
+      t = cv(x[k]) - cv(y[k]);
       s = s + t * t;
     }
     return s;
