@@ -20,3 +20,4 @@
 #include <CGAL/Proximity_graphs/nearest_neighbor_classifier.h>
 #include <CGAL/Proximity_graphs/training_set_cleaning.h>
 #include <CGAL/Proximity_graphs/training_set_editing.h>
+#include <CGAL/Proximity_graphs/smallest_eigenvector.h>

@@ -1,0 +1,76 @@
+// The closed-form smallest eigenpair of symmetric 3x3 matrices: residual and eigenvector accuracy
+// on matrices of known spectrum (random rotations of diagonal matrices), including nearly equal
+// eigenvalues, rank-deficient matrices and extreme scales; special cases.
+
+#include <CGAL/Proximity_graphs/smallest_eigenvector.h>
+
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace PG = CGAL::Proximity_graphs;
+
+namespace {
+
+PG::Symmetric_matrix_3 upper(const Eigen::Matrix3d& b)
+{
+  return {{b(0, 0), b(0, 1), b(0, 2), b(1, 1), b(1, 2), b(2, 2)}};
+}
+
+} // namespace
+
+TEST_CASE("smallest eigenpair: residual and eigenvector on known spectra", "[eigen]")
+{
+  std::mt19937_64 g(7);
+  std::normal_distribution<double> normal(0, 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  double worst_residual = 0, worst_angle_times_gap = 0;
+  for(int t = 0; t < 60000; ++t) {
+    const Eigen::Matrix3d r = Eigen::Quaterniond(normal(g), normal(g), normal(g), normal(g)).normalized().toRotationMatrix();
+    Eigen::Vector3d l;
+    switch(t % 6) {
+    case 0: l = {u(g), u(g), u(g)}; break;                         // generic
+    case 1: l = {1, 1 + 1e-9 * u(g), 2 + u(g)}; break;             // nearly equal smallest pair
+    case 2: l = {0, 1, 1 + 1e-12 * u(g)}; break;                   // nearly equal largest pair
+    case 3: l = {1e-10 * u(g), 1e-10 * u(g), 1}; break;            // nearly rank 1
+    case 4: l = {0, 0, u(g) + 0.1}; break;                         // rank 1
+    default: l = {-u(g), u(g), 1e-3 * u(g)}; break;                // indefinite
+    }
+    const double scale = std::pow(10.0, (u(g) - 0.5) * 400);       // 1e-200 to 1e200
+    const Eigen::Matrix3d b = r * l.asDiagonal() * r.transpose() * scale;
+    const PG::Smallest_eigenpair_3 e = PG::smallest_eigenpair(upper(b));
+    const Eigen::Vector3d v(e.vector[0], e.vector[1], e.vector[2]);
+    REQUIRE(std::abs(v.norm() - 1) < 1e-14);
+    worst_residual = std::max(worst_residual, (b * v - e.value * v).norm() / b.norm());
+    Eigen::Index smallest;
+    const double lmin = l.minCoeff(&smallest);
+    double gap = 1e300;
+    for(Eigen::Index k = 0; k < 3; ++k)
+      if(k != smallest) gap = std::min(gap, l[k] - lmin);
+    CHECK(std::abs(e.value / scale - lmin) <= 1e-13 * l.cwiseAbs().maxCoeff());
+    if(gap > 1e-6 * l.cwiseAbs().maxCoeff())
+      worst_angle_times_gap = std::max(worst_angle_times_gap, v.cross(r.col(smallest)).norm() * gap / l.cwiseAbs().maxCoeff());
+  }
+  CHECK(worst_residual < 1e-13);
+  CHECK(worst_angle_times_gap < 1e-13); // the eigenvector error is within rounding over the relative gap
+}
+
+TEST_CASE("smallest eigenpair: special matrices", "[eigen]")
+{
+  const PG::Smallest_eigenpair_3 zero = PG::smallest_eigenpair({{0, 0, 0, 0, 0, 0}});
+  CHECK(zero.value == 0);
+  CHECK(zero.vector[2] == 1);
+  const PG::Smallest_eigenpair_3 identity = PG::smallest_eigenpair({{3, 0, 0, 3, 0, 3}});
+  CHECK(identity.value == 3);
+  const PG::Smallest_eigenpair_3 diagonal = PG::smallest_eigenpair({{5, 0, 0, 2, 0, 9}});
+  CHECK(diagonal.value == Approx(2).epsilon(1e-15));
+  CHECK(std::abs(diagonal.vector[1]) == Approx(1).epsilon(1e-15));
+  CHECK(std::isnan(PG::smallest_eigenpair({{std::nan(""), 0, 0, 1, 0, 1}}).value));
+  // A plane's covariance: the normal is the z axis.
+  const PG::Smallest_eigenpair_3 plane = PG::smallest_eigenpair({{2, 0.5, 0, 1, 0, 0}});
+  CHECK(std::abs(plane.vector[2]) == Approx(1).epsilon(1e-15));
+  CHECK(std::abs(plane.value) < 1e-15);
+}
