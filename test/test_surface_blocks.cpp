@@ -1,8 +1,10 @@
-// The closed-form smallest eigenpair of symmetric 3x3 matrices: residual and eigenvector accuracy
-// on matrices of known spectrum (random rotations of diagonal matrices), including nearly equal
-// eigenvalues, rank-deficient matrices and extreme scales; special cases.
+// Building blocks of the point-cloud surface. The closed-form smallest eigenpair of symmetric 3x3
+// matrices: residual and eigenvector accuracy on matrices of known spectrum (random rotations of
+// diagonal matrices), including nearly equal eigenvalues, rank-deficient matrices and extreme
+// scales, and special cases. The weight functions: shape, support and closed forms.
 
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
+#include <CGAL/Proximity_graphs/surface_kernels.h>
 
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
@@ -73,4 +75,31 @@ TEST_CASE("smallest eigenpair: special matrices", "[eigen]")
   const PG::Smallest_eigenpair_3 plane = PG::smallest_eigenpair({{2, 0.5, 0, 1, 0, 0}});
   CHECK(std::abs(plane.vector[2]) == Approx(1).epsilon(1e-15));
   CHECK(std::abs(plane.value) < 1e-15);
+}
+
+TEST_CASE("surface kernels: 1 at 0, decreasing, 0 beyond the support, continuous there", "[kernels]")
+{
+  for(PG::Surface_kernel k : {PG::Surface_kernel::gaussian, PG::Surface_kernel::cubic, PG::Surface_kernel::tricube,
+                              PG::Surface_kernel::wendland}) {
+    const PG::Surface_weight w(k, 1e-6);
+    const double h = 0.25, support = w.support(h);
+    CHECK(w(0, h) == 1);
+    double previous = 1;
+    for(int i = 1; i <= 1000; ++i) {
+      const double value = w(support * i / 1000.0, h);
+      CHECK(value <= previous);
+      CHECK(value >= 0);
+      previous = value;
+    }
+    CHECK(w(support * 1.000001, h) == 0);
+    CHECK(w(support * 0.999999, h) <= (k == PG::Surface_kernel::gaussian ? 1.0001e-6 : 1e-10));
+    CHECK(w.bandwidth_for_support(support) == Approx(h).epsilon(1e-15));
+  }
+  // The closed forms at d = h / 2.
+  CHECK(PG::Surface_weight(PG::Surface_kernel::gaussian)(0.5, 1) == Approx(std::exp(-0.25)));
+  CHECK(PG::Surface_weight(PG::Surface_kernel::cubic)(0.5, 1) == Approx(0.5));
+  CHECK(PG::Surface_weight(PG::Surface_kernel::tricube)(0.5, 1) == Approx(std::pow(0.875, 3)));
+  CHECK(PG::Surface_weight(PG::Surface_kernel::wendland)(0.5, 1) == Approx(0.1875));
+  CHECK_THROWS_AS(PG::Surface_weight(PG::Surface_kernel::gaussian, 0), std::invalid_argument);
+  CHECK_THROWS_AS(PG::Surface_weight(PG::Surface_kernel::gaussian, 1), std::invalid_argument);
 }
