@@ -58,6 +58,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Proximity_graphsConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Proximity_graphsConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Proximity_graphs)
 
+# Before the examples, whose add_test() calls need it.
+if(PROXIMITY_GRAPHS_BUILD_TESTS)
+  enable_testing()
+endif()
 if(PROXIMITY_GRAPHS_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
@@ -68,7 +72,6 @@ if(PROXIMITY_GRAPHS_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
 if(PROXIMITY_GRAPHS_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test)
 endif()
 add_subdirectory(doc)
