@@ -152,3 +152,27 @@ TEST_CASE("editing and cleaning: point maps, duplicates and errors", "[classific
   CHECK_THROWS_AS(PG::Nearest_neighbor_classifier<Point>(std::vector<Point>(), std::vector<std::string>()),
                   PG::Invalid_input);
 }
+
+TEST_CASE("neighbourhoods built once serve editing and cleaning", "[classification]")
+{
+  const std::vector<Point> p = line_points(9);
+  for(PG::Training_graph g : {PG::Training_graph::gabriel, PG::Training_graph::k_nearest_neighbors,
+                              PG::Training_graph::sphere_of_influence}) {
+    PG::Training_graph_options o;
+    o.graph = g;
+    const PG::Training_neighborhoods nb = PG::make_training_neighborhoods<CGAL::Parallel_tag>(p, o);
+    REQUIRE(nb.size() == 9);
+    CHECK(PG::edit_training_set(nb, noisy_labels).kept == PG::edit_training_set(p, noisy_labels, o).kept);
+    PG::Cleaning_options c;
+    c.graph = o;
+    c.fraction = CGAL::Exact_rational(1, 2);
+    const PG::Training_set_selection from_points = PG::clean_training_set(p, noisy_labels, c);
+    const PG::Training_set_selection from_graph = PG::clean_training_set(nb, noisy_labels, c.fraction);
+    CHECK(from_graph.kept == from_points.kept);
+    CHECK(removed_of(from_graph) == removed_of(from_points));
+  }
+  const PG::Training_neighborhoods nb = PG::make_training_neighborhoods(p);
+  CHECK(nb.neighbors[4] == Indices{3, 5});
+  CHECK_THROWS_AS(PG::edit_training_set(nb, std::vector<int>{1, 2}), PG::Invalid_input);
+  CHECK_THROWS_AS(PG::clean_training_set(nb, noisy_labels, CGAL::Exact_rational(2)), PG::Invalid_input);
+}

@@ -22,3 +22,4 @@
 #include <CGAL/Proximity_graphs/training_set_editing.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
+#include <CGAL/Proximity_graphs/training_neighborhoods.h>

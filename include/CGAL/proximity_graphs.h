@@ -36,6 +36,7 @@
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
+#include <CGAL/Proximity_graphs/training_neighborhoods.h>
 #include <CGAL/Proximity_graphs/training_set_cleaning.h>
 #include <CGAL/Proximity_graphs/training_set_editing.h>
 #include <CGAL/Proximity_graphs/unit_disk_graph.h>

@@ -52,6 +52,20 @@ struct Training_graph_options
 
 /*!
 \ingroup PkgProximityGraphsRef
+The neighbours of every sample of a training set in one graph (see `make_training_neighborhoods()`),
+so that several editing and cleaning rules, or several labellings of the same points, can share
+one graph construction.
+*/
+struct Training_neighborhoods
+{
+  /// `neighbors[i]`: the neighbours of sample `i`, ascending
+  std::vector<std::vector<std::size_t>> neighbors;
+  /// the number of samples
+  std::size_t size() const { return neighbors.size(); }
+};
+
+/*!
+\ingroup PkgProximityGraphsRef
 Why a training sample was removed.
 */
 enum class Removal_reason

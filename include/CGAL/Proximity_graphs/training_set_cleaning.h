@@ -10,16 +10,71 @@
 
 #include <CGAL/Proximity_graphs/Training_set_selection.h>
 #include <CGAL/Proximity_graphs/internal/Training_graph.h>
+#include <CGAL/Proximity_graphs/training_neighborhoods.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 
 #include <CGAL/tags.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <iterator>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Proximity_graphs {
+
+namespace internal {
+
+// One cleaning round over the samples `alive` (positions in the training range) with their
+// neighbourhoods (positions in `alive`): the survivors, and the verdicts on the others.
+inline std::vector<std::size_t> cleaning_round(const std::vector<std::size_t>& alive,
+                                               const std::vector<std::vector<std::size_t>>& neighbors,
+                                               const Training_classes& classes, const CGAL::Exact_rational& fraction,
+                                               std::size_t round, std::vector<Removed_sample>& removed)
+{
+  std::vector<std::size_t> local_class(alive.size());
+  for(std::size_t s = 0; s < alive.size(); ++s) local_class[s] = classes.class_of[alive[s]];
+  Class_votes votes(classes.number_of_classes);
+  std::vector<std::size_t> next;
+  for(std::size_t s = 0; s < alive.size(); ++s) {
+    const Class_votes::Tally t = votes.tally(neighbors[s], local_class);
+    const bool own_wins = std::binary_search(t.winners.begin(), t.winners.end(), local_class[s]);
+    const std::size_t m = neighbors[s].size();
+    if(m == 0 || own_wins || CGAL::Exact_rational(t.votes) < fraction * CGAL::Exact_rational(m)) {
+      next.push_back(alive[s]);
+      continue;
+    }
+    Removed_sample r;
+    r.index = alive[s];
+    r.reason = Removal_reason::outvoted_by_neighbors;
+    r.round = round;
+    r.neighbors = m;
+    r.winning_class = t.winners.front();
+    r.winning_votes = t.votes;
+    removed.push_back(r);
+  }
+  return next;
+}
+
+inline void check_fraction(const CGAL::Exact_rational& fraction)
+{
+  if(fraction < 0 || fraction > 1) throw Invalid_input("the fraction must be between 0 and 1");
+}
+
+inline Training_set_selection selection_of(std::vector<std::size_t> kept, std::vector<Removed_sample> removed,
+                                           std::size_t rounds)
+{
+  Training_set_selection result;
+  result.kept = std::move(kept);
+  std::sort(removed.begin(), removed.end(),
+            [](const Removed_sample& a, const Removed_sample& b) { return a.index < b.index; });
+  result.removed = std::move(removed);
+  result.rounds = rounds;
+  return result;
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgProximityGraphsRef
@@ -48,14 +103,12 @@ Training_set_selection clean_training_set(const PointRange& points, const LabelR
   typedef std::decay_t<decltype(*points.begin())> Value;
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
   const internal::Training_classes classes = internal::training_classes(labels, n);
-  if(options.fraction < 0 || options.fraction > 1) throw Invalid_input("the fraction must be between 0 and 1");
+  internal::check_fraction(options.fraction);
   const std::vector<Value> all(points.begin(), points.end());
   std::vector<std::size_t> alive(n); // positions in `points` of the samples left
   for(std::size_t i = 0; i < n; ++i) alive[i] = i;
-  std::vector<char> removed(n, 0);
-  std::vector<Removed_sample> verdict(n);
-  internal::Class_votes votes(classes.number_of_classes);
-  Training_set_selection result;
+  std::vector<Removed_sample> removed;
+  std::size_t rounds = 0;
   for(std::size_t round = 1; options.max_rounds == 0 || round <= options.max_rounds; ++round) {
     std::vector<Value> subset;
     subset.reserve(alive.size());
@@ -67,35 +120,35 @@ Training_set_selection clean_training_set(const PointRange& points, const LabelR
       if(round == 1) throw;
       break; // too few samples left for this graph
     }
-    std::vector<std::size_t> local_class(alive.size());
-    for(std::size_t s = 0; s < alive.size(); ++s) local_class[s] = classes.class_of[alive[s]];
-    std::vector<std::size_t> next;
-    for(std::size_t s = 0; s < alive.size(); ++s) {
-      const internal::Class_votes::Tally t = votes.tally(neighbors[s], local_class);
-      const bool own_wins = std::binary_search(t.winners.begin(), t.winners.end(), local_class[s]);
-      const std::size_t m = neighbors[s].size();
-      if(m == 0 || own_wins || CGAL::Exact_rational(t.votes) < options.fraction * CGAL::Exact_rational(m)) {
-        next.push_back(alive[s]);
-        continue;
-      }
-      Removed_sample& r = verdict[alive[s]];
-      r.index = alive[s];
-      r.reason = Removal_reason::outvoted_by_neighbors;
-      r.round = round;
-      r.neighbors = m;
-      r.winning_class = t.winners.front();
-      r.winning_votes = t.votes;
-      removed[alive[s]] = 1;
-    }
-    result.rounds = round;
+    std::vector<std::size_t> next = internal::cleaning_round(alive, neighbors, classes, options.fraction, round, removed);
+    rounds = round;
     const bool changed = next.size() != alive.size();
     alive.swap(next);
     if(!changed || alive.size() < 2) break;
   }
-  result.kept = alive;
-  for(std::size_t i = 0; i < n; ++i)
-    if(removed[i]) result.removed.push_back(verdict[i]);
-  return result;
+  return internal::selection_of(std::move(alive), std::move(removed), rounds);
+}
+
+/*!
+\ingroup PkgProximityGraphsRef
+one round of cleaning (see `clean_training_set()` above) on neighbourhoods already known (see
+`make_training_neighborhoods()`); a sample is marked when another class wins among its neighbours
+and holds at least `fraction` of them.
+\throws Invalid_input if the label count differs from `neighborhoods.size()`, there are fewer than two
+        classes, or `fraction` is outside [0, 1]
+*/
+template <class LabelRange>
+Training_set_selection clean_training_set(const Training_neighborhoods& neighborhoods, const LabelRange& labels,
+                                          const CGAL::Exact_rational& fraction = 0)
+{
+  const std::size_t n = neighborhoods.size();
+  const internal::Training_classes classes = internal::training_classes(labels, n);
+  internal::check_fraction(fraction);
+  std::vector<std::size_t> alive(n);
+  for(std::size_t i = 0; i < n; ++i) alive[i] = i;
+  std::vector<Removed_sample> removed;
+  std::vector<std::size_t> kept = internal::cleaning_round(alive, neighborhoods.neighbors, classes, fraction, 1, removed);
+  return internal::selection_of(std::move(kept), std::move(removed), 1);
 }
 
 } // namespace Proximity_graphs

@@ -10,6 +10,7 @@
 
 #include <CGAL/Proximity_graphs/Training_set_selection.h>
 #include <CGAL/Proximity_graphs/internal/Training_graph.h>
+#include <CGAL/Proximity_graphs/training_neighborhoods.h>
 #include <CGAL/Proximity_graphs/nearest_neighbor_classifier.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 
@@ -52,20 +53,34 @@ Training_set_selection edit_training_set(const PointRange& points, const LabelRa
                                          const NamedParameters& np = CGAL::parameters::default_values())
 {
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
+  internal::training_classes(labels, n); // bad labels before the graph is built
+  return edit_training_set(make_training_neighborhoods<ConcurrencyTag>(points, graph, np), labels);
+}
+
+/*!
+\ingroup PkgProximityGraphsRef
+edits a training set whose graph neighbourhoods are already known (see `make_training_neighborhoods()`);
+otherwise as `edit_training_set()` above.
+\throws Invalid_input if the label count differs from `neighborhoods.size()` or there are fewer than two classes
+*/
+template <class LabelRange>
+Training_set_selection edit_training_set(const Training_neighborhoods& neighborhoods, const LabelRange& labels)
+{
+  const std::size_t n = neighborhoods.size();
   const internal::Training_classes classes = internal::training_classes(labels, n);
-  const std::vector<std::vector<std::size_t>> neighbors = internal::training_neighbors<ConcurrencyTag>(points, graph, np);
   Training_set_selection result;
   result.rounds = 1;
   for(std::size_t i = 0; i < n; ++i) {
+    const std::vector<std::size_t>& neighbors = neighborhoods.neighbors[i];
     const std::size_t c = classes.class_of[i];
     bool mixed = false;
-    for(std::size_t j : neighbors[i]) mixed = mixed || classes.class_of[j] != c;
+    for(std::size_t j : neighbors) mixed = mixed || classes.class_of[j] != c;
     if(mixed) result.kept.push_back(i);
     else {
       Removed_sample r;
       r.index = i;
       r.reason = Removal_reason::neighbors_share_class;
-      r.neighbors = r.winning_votes = neighbors[i].size();
+      r.neighbors = r.winning_votes = neighbors.size();
       r.winning_class = c;
       result.removed.push_back(r);
     }
