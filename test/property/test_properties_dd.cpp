@@ -12,11 +12,14 @@
 // 2000 points), where the oracle is too slow, the inclusion chain
 // EMST <= RNG <= GG(closed) <= GG(open), the beta monotonicity and sampled exact
 // decisions are checked.
+// The Delaunay graph of Point_d (through CGAL's dD Delaunay triangulation, d <= 6) is
+// checked in 4, 5 and 6 dimensions against the exact LP oracle of
+// test/oracle/delaunay_oracle_dd.h (see the section at the end of this file).
 //
-// Catch2 tags: [4d], [8d], [16d] (one CTest entry each); within them [sweep] (generated
-// inputs), [exact] (rational input with Epeck_d), [large] (invariants on larger
-// inputs), [named] (hand-worked cases and errors), [oracle] (the oracle against
-// exact_oracle.h).
+// Catch2 tags: [4d], [5d], [6d], [8d], [16d] (one CTest entry each); within them [sweep]
+// (generated inputs), [exact] (rational input with Epeck_d), [large] (invariants on
+// larger inputs), [named] (hand-worked cases and errors), [oracle] (the oracle against
+// exact_oracle.h), [delaunay] (the Delaunay graph; the only tests of [5d] and [6d]).
 // Options (besides Catch2's): --pg-seed N, --pg-inputs N, --pg-first N (see
 // property_test_support.h). Every failing generated input is printed with the options
 // that regenerate exactly that input.
@@ -25,6 +28,7 @@
 
 #include "generators/point_generators.h"
 #include "generators/rational_generators.h"
+#include "oracle/delaunay_oracle_dd.h"
 #include "oracle/exact_oracle.h"
 #include "oracle/lune_oracle_dd.h"
 
@@ -247,6 +251,25 @@ std::vector<Point<D>> hadamard_rows()
   return rows;
 }
 
+// Orthogonal rows of equal norm in R^D: the Hadamard rows of order D when D is a power of
+// two, else those of the largest power of two below D, padded with zeros (5D, 6D).
+template <std::size_t D>
+std::vector<Point<D>> similarity_rows()
+{
+  if constexpr ((D & (D - 1)) == 0) {
+    return hadamard_rows<D>();
+  } else {
+    constexpr std::size_t P = D >= 4 ? 4 : 2;
+    std::vector<Point<D>> rows;
+    for (const auto& r : hadamard_rows<P>()) {
+      Point<D> q{};
+      for (std::size_t k = 0; k < P; ++k) q[k] = r[k];
+      rows.push_back(q);
+    }
+    return rows;
+  }
+}
+
 // o + sum_j g_j u_j for every configuration point g (dimension k <= D).
 template <std::size_t D, std::size_t K>
 Points<D> embed(const std::vector<std::array<double, K>>& config, const std::vector<Point<D>>& frame, const Point<D>& o)
@@ -266,7 +289,7 @@ Points<D> embed(const std::vector<std::array<double, K>>& config, const std::vec
 template <std::size_t D>
 Points<D> cospherical_in_flat(Engine& e, std::size_t n, std::size_t extras)
 {
-  auto rows = pg_gen::random_subset(e, hadamard_rows<D>(), 3);
+  auto rows = pg_gen::random_subset(e, similarity_rows<D>(), 3);
   const Point<D> o = pg_gen::random_integer_point<D>(e, -3, 3);
   if (coin(e)) {
     static const long long radii[] = {5, 25, 65};
@@ -1742,5 +1765,414 @@ void oracle_selftest(std::size_t count)
 TEST_CASE("4D: the oracle against exact_oracle.h", "[4d][oracle]") { oracle_selftest<4>(pt::inputs(60)); }
 TEST_CASE("8D: the oracle against exact_oracle.h", "[8d][oracle]") { oracle_selftest<8>(pt::inputs(40)); }
 TEST_CASE("16D: the oracle against exact_oracle.h", "[16d][oracle]") { oracle_selftest<16>(pt::inputs(25)); }
+
+// ===========================================================================
+// The Delaunay graph and the triangulation edges of Point_d (d <= 6)
+// ===========================================================================
+//
+// Against the exact LP oracle of test/oracle/delaunay_oracle_dd.h (phase-1 simplex in GMP
+// rationals), edge for edge, on the generated families above cut to a dozen points (the
+// oracle solves one LP per pair): uniform, integer lattices, hypercube vertices, integer
+// points of one hypersphere, co-spherical points of a 2- or 3-flat, points of 1-, 2-, 3- and
+// D/2-dimensional affine subspaces, duplicated rows, 1-ulp perturbations, 2^+-300 scales.
+// On every input also: triangulation edges <= Delaunay graph, GG(open) <= Delaunay graph,
+// GG(closed) <= triangulation edges (DESIGN §2), the duplicate groups, and on shares of the
+// inputs Dynamic_dimension_tag, Epeck_d, Parallel_tag and the output-iterator forms. Exact
+// rational input (points of a hypersphere, thirds, rational subspaces) goes through
+// Epeck_d. Tags: [4d], [5d], [6d] with [delaunay].
+
+namespace {
+
+namespace DO = pg_delaunay_oracle;
+
+struct Delaunay_tally {
+  std::size_t inputs = 0, failures = 0, edges = 0, max_points = 0, with_duplicates = 0;
+  std::size_t beyond_triangulation = 0; // inputs whose Delaunay graph has more edges than the triangulation
+  std::size_t dynamic = 0, epeck = 0, parallel = 0, forms = 0, fm_checked = 0;
+};
+
+// The Delaunay graph and the triangulation edges of one kernel and tag against the
+// expected graph; returns them in `dg`, `dt`.
+template <class Tag, class Pts>
+void check_delaunay_kernel(const std::string& label, const Pts& pts, std::size_t n, const Edges& expected,
+                           const Groups& groups, Problems& pr, Edges& dg, Edges& dt)
+{
+  try {
+    const PG::Edge_list g = PG::make_delaunay_graph<Tag>(pts);
+    const PG::Edge_list t = PG::make_delaunay_triangulation_edges<Tag>(pts);
+    check_well_formed(label + "delaunay", g, n, pr);
+    check_well_formed(label + "delaunay triangulation", t, n, pr);
+    if (g.duplicate_groups != groups) pr.push_back(label + "delaunay: duplicate_groups differ");
+    if (t.duplicate_groups != groups) pr.push_back(label + "delaunay triangulation: duplicate_groups differ");
+    dg = Edges(g.edges.begin(), g.edges.end());
+    dt = Edges(t.edges.begin(), t.edges.end());
+    compare_edges(label + "delaunay", dg, expected, pr);
+    require_subset(label + "triangulation edges <= delaunay graph", dt, dg, pr);
+  } catch (const std::exception& ex) {
+    pr.push_back(label + "delaunay: unexpected exception: " + ex.what());
+  }
+}
+
+// The inclusions with the Gabriel graphs (the library's, checked against their oracle by
+// the lune sweeps): GG(open) <= DG and GG(closed) <= the triangulation edges.
+template <class Pts>
+void check_gabriel_inclusions(const Pts& pts, const Edges& dg, const Edges& dt, Problems& pr)
+{
+  try {
+    const auto open = PG::make_gabriel_graph(pts).edges;
+    const auto closed = PG::make_gabriel_graph(pts, P::neighborhood(PG::Neighborhood::closed)).edges;
+    require_subset("gabriel open <= delaunay graph", Edges(open.begin(), open.end()), dg, pr);
+    require_subset("gabriel closed <= triangulation edges", Edges(closed.begin(), closed.end()), dt, pr);
+  } catch (const std::exception& ex) {
+    pr.push_back(std::string("gabriel inclusions: unexpected exception: ") + ex.what());
+  }
+}
+
+// The output-iterator forms, duplicate_groups_output, a point map, geom_traits and the
+// reject policy agree with make_delaunay_graph().
+template <std::size_t D>
+void check_delaunay_forms(const std::vector<typename Kd<D>::Point_d>& pts, const Edges& dg, const Edges& dt,
+                          const Groups& groups, Problems& pr)
+{
+  try {
+    Edges out, tri;
+    Groups g;
+    PG::delaunay_graph(pts, std::back_inserter(out), P::duplicate_groups_output(std::back_inserter(g)));
+    PG::delaunay_triangulation_edges(pts, std::back_inserter(tri));
+    compare_edges("delaunay (output iterator)", out, dg, pr);
+    compare_edges("delaunay triangulation (output iterator)", tri, dt, pr);
+    if (g != groups) pr.push_back("delaunay: duplicate_groups_output differs");
+    std::vector<std::pair<typename Kd<D>::Point_d, int>> tagged;
+    for (std::size_t i = 0; i < pts.size(); ++i) tagged.emplace_back(pts[i], int(i));
+    const CGAL::First_of_pair_property_map<std::pair<typename Kd<D>::Point_d, int>> map;
+    const auto via_map = PG::make_delaunay_graph(tagged, P::point_map(map)).edges;
+    compare_edges("delaunay (point_map)", Edges(via_map.begin(), via_map.end()), dg, pr);
+    const auto via_traits = PG::make_delaunay_graph(pts, P::geom_traits(Kd<D>())).edges;
+    compare_edges("delaunay (geom_traits)", Edges(via_traits.begin(), via_traits.end()), dg, pr);
+  } catch (const std::exception& ex) {
+    pr.push_back(std::string("delaunay (other forms): unexpected exception: ") + ex.what());
+  }
+  bool threw = false;
+  try {
+    const auto r = PG::make_delaunay_graph(pts, P::duplicates(PG::Duplicates_policy::reject)).edges;
+    compare_edges("delaunay with Duplicates_policy::reject", Edges(r.begin(), r.end()), dg, pr);
+  } catch (const PG::Invalid_input&) {
+    threw = true;
+  } catch (const std::exception& ex) {
+    pr.push_back(std::string("delaunay reject: exception other than Invalid_input: ") + ex.what());
+  }
+  if (threw != !groups.empty()) pr.push_back(threw ? "delaunay reject threw without duplicates" : "delaunay reject did not throw");
+}
+
+template <std::size_t D>
+constexpr std::size_t delaunay_max_points()
+{
+  return D == 4 ? 12 : 10;
+}
+
+template <std::size_t D>
+Delaunay_tally delaunay_sweep(std::size_t count)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const std::uint64_t s = pt::seed();
+  Delaunay_tally t;
+  for (std::size_t i = pt::first_input(); i < pt::first_input() + count; ++i) {
+    auto in = generate<D>(s + 0xde1, i);
+    if (in.points.size() > delaunay_max_points<D>()) in.points.resize(delaunay_max_points<D>());
+    Problems pr;
+    try {
+      const Edges expected = DO::delaunay_graph(in.points);
+      const Groups groups = pg_oracle::duplicate_groups(in.points);
+      ++t.inputs;
+      t.edges += expected.size();
+      t.max_points = std::max(t.max_points, in.points.size());
+      t.with_duplicates += !groups.empty();
+      const auto pts = to_kernel<Kd<D>, D>(in.points);
+      Edges dg, dt, other_dg, other_dt;
+      check_delaunay_kernel<CGAL::Sequential_tag>("", pts, in.points.size(), expected, groups, pr, dg, dt);
+      t.beyond_triangulation += dg.size() > dt.size();
+      check_gabriel_inclusions(pts, dg, dt, pr);
+      if (i % 4 == 1) {
+        ++t.dynamic;
+        check_delaunay_kernel<CGAL::Sequential_tag>("Dynamic_dimension_tag: ", to_kernel<Kdyn, D>(in.points),
+                                                    in.points.size(), expected, groups, pr, other_dg, other_dt);
+      }
+      if (i % 8 == 3) {
+        ++t.epeck;
+        check_delaunay_kernel<CGAL::Sequential_tag>("Epeck_d: ", to_exact_kernel<Ked<D>, D>(in.points),
+                                                    in.points.size(), expected, groups, pr, other_dg, other_dt);
+      }
+#ifdef CGAL_LINKED_WITH_TBB
+      if (i % 5 == 0) {
+        ++t.parallel;
+        check_delaunay_kernel<CGAL::Parallel_tag>("Parallel_tag: ", pts, in.points.size(), expected, groups, pr,
+                                                  other_dg, other_dt);
+        compare_edges("Parallel_tag vs Sequential_tag: delaunay triangulation", other_dt, dt, pr);
+      }
+#endif
+      if (i % 6 == 2) {
+        ++t.forms;
+        check_delaunay_forms<D>(pts, dg, dt, groups, pr);
+      }
+      // exact_oracle.h decides the same question by Fourier-Motzkin elimination (doubly
+      // exponential in D: 4D and 5D, few points).
+      if (D <= 5 && i % 3 == 0 && in.points.size() <= (D == 4 ? 9 : 7)) {
+        ++t.fm_checked;
+        compare_edges("oracles disagree (delaunay_oracle_dd.h vs exact_oracle.h)", expected,
+                      pg_oracle::delaunay_graph(in.points), pr);
+      }
+    } catch (const std::exception& ex) {
+      pr.push_back(std::string("unexpected exception: ") + ex.what());
+    }
+    if (!report(pt::describe(s + 0xde1, i, in), pr) && ++t.failures >= 10) {
+      FAIL_CHECK("stopping after 10 failing inputs");
+      break;
+    }
+  }
+  std::cout << D << "D Delaunay sweep: " << t.inputs << " inputs (up to " << t.max_points << " points, "
+            << t.with_duplicates << " with duplicates, " << t.beyond_triangulation
+            << " whose Delaunay graph has more edges than the triangulation), " << t.edges << " oracle edges; "
+            << t.dynamic << " also with Dynamic_dimension_tag, " << t.epeck << " with Epeck_d, " << t.parallel
+            << " with Parallel_tag, " << t.forms << " through the other call forms, " << t.fm_checked
+            << " oracle answers also by Fourier-Motzkin; " << seconds_since(start) << std::endl;
+  return t;
+}
+
+// Exact rational input with Epeck_d (points of a hypersphere, thirds, rational subspaces,
+// duplicates), against the oracle.
+template <std::size_t D>
+Delaunay_tally delaunay_rational_sweep(std::size_t count)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const std::uint64_t s = pt::seed();
+  Delaunay_tally t;
+  for (std::size_t i = pt::first_input(); i < pt::first_input() + count; ++i) {
+    auto in = generate_rational<D>(s + 0xde1, i);
+    if (in.points.size() > delaunay_max_points<D>()) in.points.resize(delaunay_max_points<D>());
+    Problems pr;
+    try {
+      const Edges expected = DO::delaunay_graph(in.points);
+      const Groups groups = pg_oracle::duplicate_groups(in.points);
+      ++t.inputs;
+      t.edges += expected.size();
+      t.max_points = std::max(t.max_points, in.points.size());
+      t.with_duplicates += !groups.empty();
+      Edges dg, dt;
+      check_delaunay_kernel<CGAL::Sequential_tag>("", to_exact_kernel<Ked<D>, D>(in.points), in.points.size(),
+                                                  expected, groups, pr, dg, dt);
+      t.beyond_triangulation += dg.size() > dt.size();
+      if (i % 4 == 1) {
+        ++t.dynamic;
+        check_delaunay_kernel<CGAL::Sequential_tag>("Epeck_d<Dynamic_dimension_tag>: ",
+                                                    to_exact_kernel<Kedyn, D>(in.points), in.points.size(), expected,
+                                                    groups, pr, dg, dt);
+      }
+    } catch (const std::exception& ex) {
+      pr.push_back(std::string("unexpected exception: ") + ex.what());
+    }
+    if (!report(describe_rational<D>(s + 0xde1, i, in), pr) && ++t.failures >= 10) {
+      FAIL_CHECK("stopping after 10 failing inputs");
+      break;
+    }
+  }
+  std::cout << D << "D Delaunay exact sweep (Epeck_d): " << t.inputs << " inputs (up to " << t.max_points
+            << " points, " << t.with_duplicates << " with duplicates, " << t.beyond_triangulation
+            << " whose Delaunay graph has more edges than the triangulation), " << t.edges << " oracle edges, "
+            << t.dynamic << " also with Epeck_d<Dynamic_dimension_tag>; " << seconds_since(start) << std::endl;
+  return t;
+}
+
+// Larger inputs, beyond the oracle: the inclusions, Parallel_tag == Sequential_tag, and the
+// Delaunay graph of points in general position (uniform doubles) equal to the triangulation.
+template <std::size_t D>
+void delaunay_large(std::size_t count)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t edges = 0, points = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    std::seed_seq seq{std::uint32_t(pt::seed()), std::uint32_t(i), std::uint32_t(0xde1a), std::uint32_t(D)};
+    Engine e(seq);
+    const std::size_t n = D == 4 ? 400 : (D == 5 ? 200 : 120);
+    Points<D> p;
+    std::string family;
+    switch (i % 3) {
+    case 0: family = "uniform"; p = pg_gen::uniform_doubles<D>(e, n); break;
+    case 1: family = "lattice {0..3}^D"; p = random_lattice<D>(e, n, 0, 3); break;
+    default: family = "affine subspace"; p = affine_subspace<D>(e, n, true); break;
+    }
+    Problems pr;
+    try {
+      const auto pts = to_kernel<Kd<D>, D>(p);
+      const auto dg = PG::make_delaunay_graph(pts);
+      const auto dt = PG::make_delaunay_triangulation_edges(pts);
+      const Edges g(dg.edges.begin(), dg.edges.end()), t(dt.edges.begin(), dt.edges.end());
+      edges += g.size();
+      points += p.size();
+      require_subset("triangulation edges <= delaunay graph", t, g, pr);
+      check_gabriel_inclusions(pts, g, t, pr);
+      if (i % 3 == 0) compare_edges("general position: delaunay graph == triangulation edges", g, t, pr);
+#ifdef CGAL_LINKED_WITH_TBB
+      const auto parallel = PG::make_delaunay_graph<CGAL::Parallel_tag>(pts).edges;
+      compare_edges("Parallel_tag vs Sequential_tag (delaunay)", Edges(parallel.begin(), parallel.end()), g, pr);
+#endif
+    } catch (const std::exception& ex) {
+      pr.push_back(std::string("unexpected exception: ") + ex.what());
+    }
+    report(std::to_string(D) + "D larger Delaunay input " + std::to_string(i) + " (" + family + ", " +
+               std::to_string(p.size()) + " points, seed " + std::to_string(pt::seed()) + ")\n",
+           pr);
+  }
+  std::cout << D << "D Delaunay on larger inputs: " << count << " inputs, " << points << " points, " << edges
+            << " edges; " << seconds_since(start) << std::endl;
+}
+
+template <std::size_t D>
+Edges delaunay_of(const Points<D>& p)
+{
+  const auto l = PG::make_delaunay_graph(to_kernel<Kd<D>, D>(p));
+  return Edges(l.edges.begin(), l.edges.end());
+}
+
+// Hand-worked inputs: with few points, co-spherical vertex sets, a line, and the dimension
+// limit.
+template <std::size_t D>
+void delaunay_named()
+{
+  Problems pr;
+  try {
+    compare_edges("no point", delaunay_of<D>({}), {}, pr);
+    Point<D> a{}, b{};
+    b[D - 1] = 2;
+    compare_edges("one point", delaunay_of<D>({a}), {}, pr);
+    compare_edges("two points", delaunay_of<D>({a, b}), {{0, 1}}, pr);
+    compare_edges("two equal points", delaunay_of<D>({b, b}), {}, pr);
+    const auto dup = PG::make_delaunay_graph(to_kernel<Kd<D>, D>({b, a, b, a, b}));
+    compare_edges("duplicates", Edges(dup.edges.begin(), dup.edges.end()), {{0, 1}}, pr);
+    if (dup.duplicate_groups != Groups{{0, 2, 4}, {1, 3}}) pr.push_back("duplicates: wrong groups");
+    // A line, out of order: the consecutive pairs.
+    Points<D> line;
+    for (double x : {3.0, 0.0, 4.0, 1.0, 2.0}) {
+      Point<D> q;
+      for (std::size_t k = 0; k < D; ++k) q[k] = x * double(k + 1) - 1;
+      line.push_back(q);
+    }
+    compare_edges("collinear", delaunay_of<D>(line), {{0, 2}, {0, 4}, {1, 3}, {3, 4}}, pr);
+    // Every vertex of the hypercube {0,1}^D lies on one empty sphere: the complete graph.
+    Points<D> cube;
+    for (std::size_t v = 0; v < (std::size_t(1) << D); ++v) {
+      Point<D> q;
+      for (std::size_t k = 0; k < D; ++k) q[k] = double((v >> k) & 1);
+      cube.push_back(q);
+    }
+    const Edges cube_dg = delaunay_of<D>(cube);
+    if (cube_dg.size() != cube.size() * (cube.size() - 1) / 2)
+      pr.push_back("hypercube: " + std::to_string(cube_dg.size()) + " edges, expected the complete graph");
+    // The cross-polytope +-e_i with its centre: complete but for the D antipodal pairs,
+    // whose segment holds the centre.
+    Points<D> cross;
+    for (std::size_t k = 0; k < D; ++k)
+      for (double sgn : {1.0, -1.0}) {
+        Point<D> q{};
+        q[k] = sgn;
+        cross.push_back(q);
+      }
+    Edges cross_complete;
+    for (std::size_t x = 0; x < cross.size(); ++x)
+      for (std::size_t y = x + 1; y < cross.size(); ++y) cross_complete.emplace_back(x, y);
+    compare_edges("cross-polytope", delaunay_of<D>(cross), cross_complete, pr);
+    cross.push_back(Point<D>{});
+    Edges with_centre;
+    for (std::size_t x = 0; x < cross.size(); ++x)
+      for (std::size_t y = x + 1; y < cross.size(); ++y)
+        if (!(y < 2 * D && y == x + 1 && x % 2 == 0)) with_centre.emplace_back(x, y);
+    compare_edges("cross-polytope and centre", delaunay_of<D>(cross), with_centre, pr);
+    // A square of a 2-flat of R^D: both diagonals (the triangulation has one).
+    Points<D> square(4, Point<D>{});
+    square[1][0] = square[3][0] = 1;
+    square[2][D - 1] = square[3][D - 1] = 1;
+    compare_edges("square in a 2-flat", delaunay_of<D>(square), {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}, pr);
+    const auto square_dt = PG::make_delaunay_triangulation_edges(to_kernel<Kd<D>, D>(square)).edges;
+    if (square_dt.size() != 5) pr.push_back("square in a 2-flat: the triangulation has " + std::to_string(square_dt.size()) + " edges, expected 5");
+  } catch (const std::exception& ex) {
+    pr.push_back(std::string("unexpected exception: ") + ex.what());
+  }
+  // Invalid input: a coordinate that is not finite, duplicates with the reject policy.
+  Points<D> bad(3, Point<D>{});
+  bad[1][0] = 1;
+  bad[2][D - 1] = std::nan("");
+  expect_invalid("NaN coordinate", [&] { PG::make_delaunay_graph(to_kernel<Kd<D>, D>(bad)); }, pr);
+  expect_invalid("NaN coordinate (triangulation)", [&] { PG::make_delaunay_triangulation_edges(to_kernel<Kdyn, D>(bad)); }, pr);
+  Points<D> twice(2, Point<D>{});
+  expect_invalid("reject", [&] {
+    PG::make_delaunay_graph(to_kernel<Kd<D>, D>(twice), P::duplicates(PG::Duplicates_policy::reject));
+  }, pr);
+  report(std::to_string(D) + "D Delaunay named inputs:\n", pr);
+}
+
+// Beyond 6 dimensions: Invalid_input with a clear message, static and dynamic dimension.
+void delaunay_dimension_limit()
+{
+  Problems pr;
+  auto expect_limit = [&](const std::string& what, auto f) {
+    try {
+      f();
+      pr.push_back(what + ": no exception, expected Invalid_input");
+    } catch (const PG::Invalid_input& ex) {
+      if (std::string(ex.what()).find("at most 6 dimensions") == std::string::npos)
+        pr.push_back(what + ": unclear message: " + ex.what());
+    } catch (const std::exception& ex) {
+      pr.push_back(what + ": exception other than Invalid_input: " + ex.what());
+    }
+  };
+  Engine e(7);
+  const Points<7> p7 = pg_gen::uniform_doubles<7>(e, 20);
+  const Points<8> p8 = pg_gen::uniform_doubles<8>(e, 12);
+  expect_limit("7D, Dimension_tag<7>", [&] { PG::make_delaunay_graph(to_kernel<Kd<7>, 7>(p7)); });
+  expect_limit("7D triangulation edges", [&] { PG::make_delaunay_triangulation_edges(to_kernel<Kd<7>, 7>(p7)); });
+  expect_limit("7D, Dynamic_dimension_tag", [&] { PG::make_delaunay_graph(to_kernel<Kdyn, 7>(p7)); });
+  expect_limit("7D, Epeck_d", [&] { PG::make_delaunay_graph(to_exact_kernel<Ked<7>, 7>(p7)); });
+  expect_limit("7D, output iterator", [&] {
+    Edges e;
+    PG::delaunay_graph(to_kernel<Kdyn, 7>(p7), std::back_inserter(e));
+  });
+  expect_limit("8D", [&] { PG::make_delaunay_graph(to_kernel<Kd<8>, 8>(p8)); });
+  expect_limit("8D triangulation edges, Dynamic_dimension_tag",
+               [&] { PG::make_delaunay_triangulation_edges(to_kernel<Kdyn, 8>(p8)); });
+  report("Delaunay graph beyond 6 dimensions:\n", pr);
+}
+
+} // namespace
+
+TEST_CASE("4D: Delaunay graph equals the exact LP oracle", "[4d][delaunay]")
+{
+  CHECK(delaunay_sweep<4>(pt::inputs(400)).failures == 0);
+  CHECK(delaunay_rational_sweep<4>(pt::inputs(60)).failures == 0);
+}
+TEST_CASE("5D: Delaunay graph equals the exact LP oracle", "[5d][delaunay]")
+{
+  CHECK(delaunay_sweep<5>(pt::inputs(200)).failures == 0);
+  CHECK(delaunay_rational_sweep<5>(pt::inputs(40)).failures == 0);
+}
+TEST_CASE("6D: Delaunay graph equals the exact LP oracle", "[6d][delaunay]")
+{
+  CHECK(delaunay_sweep<6>(pt::inputs(150)).failures == 0);
+  CHECK(delaunay_rational_sweep<6>(pt::inputs(30)).failures == 0);
+}
+TEST_CASE("4D: Delaunay graph on larger inputs, named inputs, dimension limit", "[4d][delaunay]")
+{
+  delaunay_large<4>(6);
+  delaunay_named<4>();
+  delaunay_dimension_limit();
+}
+TEST_CASE("5D: Delaunay graph on larger inputs and named inputs", "[5d][delaunay]")
+{
+  delaunay_large<5>(3);
+  delaunay_named<5>();
+}
+TEST_CASE("6D: Delaunay graph on larger inputs and named inputs", "[6d][delaunay]")
+{
+  delaunay_large<6>(3);
+  delaunay_named<6>();
+}
 
 int main(int argc, char* argv[]) { return pt::run_catch(argc, argv); }

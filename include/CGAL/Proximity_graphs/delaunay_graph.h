@@ -16,7 +16,9 @@ namespace Proximity_graphs {
 /*!
 \ingroup PkgProximityGraphsRef
 
-computes the Delaunay graph of a 2D or 3D point set, by the empty-sphere definition.
+computes the Delaunay graph of a 2D or 3D point set, or of `Point_d` points of CGAL's dD kernels
+(`Epick_d`, `Epeck_d`, fixed or dynamic dimension) in at most 6 dimensions, by the empty-sphere
+definition.
 
 Two sites `p`, `q` are adjacent iff some sphere (circle in 2D) through `p` and `q` has no
 site strictly inside. The graph is unique: when several sites lie on a common empty sphere, all
@@ -24,7 +26,11 @@ pairs of them are edges (both diagonals of a co-circular square), unlike in any 
 It is computed as the edges of `CGAL::Delaunay_triangulation_2` / `_3` plus all pairs in each group
 of adjacent cells sharing their circumsphere, so its size is that of the triangulation plus the
 co-spherical groups. Collinear input gives the path through consecutive points; coplanar input in
-3D gives the planar Delaunay graph of the plane.
+3D gives the planar Delaunay graph of the plane. `Point_d` input goes through
+`CGAL::Delaunay_triangulation` (dD) in the same way, with the exact in-sphere predicates of the
+kernel; points in a lower-dimensional affine subspace give the Delaunay graph inside that
+subspace. The number of cells of a dD triangulation grows quickly with the dimension; beyond 6
+dimensions the function throws `Invalid_input`.
 
 Sites are the distinct points of the range (see `Duplicates_policy`); vertex `i` is the point at
 position `i` of `points`. Fewer than two sites give no edge.
@@ -41,13 +47,13 @@ position `i` of `points`. Fewer than two sites give no edge.
 \cgalNamedParamsBegin
   \cgalParamNBegin{point_map}
     \cgalParamDescription{a property map from the range's value type to the points}
-    \cgalParamType{a model of `ReadablePropertyMap` whose value type is `Point_2` or `Point_3`}
+    \cgalParamType{a model of `ReadablePropertyMap` whose value type is `Point_2`, `Point_3` or `Point_d`}
     \cgalParamDefault{`CGAL::Identity_property_map`}
   \cgalParamNEnd
   \cgalParamNBegin{geom_traits}
     \cgalParamDescription{the traits class}
-    \cgalParamType{a model of `ProximityGraphTraits_2` or `ProximityGraphTraits_3`}
-    \cgalParamDefault{`Proximity_graph_traits_2<K>` or `Proximity_graph_traits_3<K>`, `K` the kernel of the point type}
+    \cgalParamType{a model of `ProximityGraphTraits_2` or `ProximityGraphTraits_3`; for `Point_d`, the dD kernel}
+    \cgalParamDefault{`Proximity_graph_traits_2<K>` or `Proximity_graph_traits_3<K>`, `K` the kernel of the point type; for `Point_d`, `K`}
   \cgalParamNEnd
   \cgalParamNBegin{duplicates}
     \cgalParamDescription{what to do with coincident points}
@@ -62,7 +68,8 @@ position `i` of `points`. Fewer than two sites give no edge.
 \cgalNamedParamsEnd
 
 \returns the output iterator after the last edge
-\throws Invalid_input if a coordinate is not finite, or on duplicates with `Duplicates_policy::reject`
+\throws Invalid_input if a coordinate is not finite, on duplicates with `Duplicates_policy::reject`,
+        if `Point_d` points have different dimensions or more than 6 coordinates
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class OutputIterator,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -76,7 +83,8 @@ OutputIterator delaunay_graph(const PointRange& points, OutputIterator out,
 /*!
 \ingroup PkgProximityGraphsRef
 
-computes the Delaunay graph of a 2D or 3D point set, by the empty-sphere definition and returns it as an `Edge_list` (edges and duplicate groups).
+computes the Delaunay graph of a 2D or 3D point set, or of `Point_d` points in at most 6
+dimensions, by the empty-sphere definition and returns it as an `Edge_list` (edges and duplicate groups).
 The parameters are those of `delaunay_graph()`.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,

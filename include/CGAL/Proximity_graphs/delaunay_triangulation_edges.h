@@ -16,10 +16,13 @@ namespace Proximity_graphs {
 /*!
 \ingroup PkgProximityGraphsRef
 
-computes the edges of the Delaunay triangulation that \cgal builds for a 2D or 3D point set.
+computes the edges of the Delaunay triangulation that \cgal builds for a 2D or 3D point set, or
+for `Point_d` points of CGAL's dD kernels (`Epick_d`, `Epeck_d`, fixed or dynamic dimension) in at
+most 6 dimensions (with `CGAL::Delaunay_triangulation`; points in a lower-dimensional affine
+subspace are triangulated inside it).
 
 On degenerate input (co-circular or co-spherical points) a Delaunay triangulation is not
-unique; this is the one \cgal's `Delaunay_triangulation_2` / `_3` builds (its symbolic perturbation makes
+unique; this is the one \cgal's `Delaunay_triangulation_2` / `_3` / `Delaunay_triangulation` builds (its symbolic perturbation makes
 it deterministic for a given input). Use `delaunay_graph()` for the unique graph of the definition.
 
 Sites are the distinct points of the range (see `Duplicates_policy`); vertex `i` is the point at
@@ -37,13 +40,13 @@ position `i` of `points`. Fewer than two sites give no edge.
 \cgalNamedParamsBegin
   \cgalParamNBegin{point_map}
     \cgalParamDescription{a property map from the range's value type to the points}
-    \cgalParamType{a model of `ReadablePropertyMap` whose value type is `Point_2` or `Point_3`}
+    \cgalParamType{a model of `ReadablePropertyMap` whose value type is `Point_2`, `Point_3` or `Point_d`}
     \cgalParamDefault{`CGAL::Identity_property_map`}
   \cgalParamNEnd
   \cgalParamNBegin{geom_traits}
     \cgalParamDescription{the traits class}
-    \cgalParamType{a model of `ProximityGraphTraits_2` or `ProximityGraphTraits_3`}
-    \cgalParamDefault{`Proximity_graph_traits_2<K>` or `Proximity_graph_traits_3<K>`, `K` the kernel of the point type}
+    \cgalParamType{a model of `ProximityGraphTraits_2` or `ProximityGraphTraits_3`; for `Point_d`, the dD kernel}
+    \cgalParamDefault{`Proximity_graph_traits_2<K>` or `Proximity_graph_traits_3<K>`, `K` the kernel of the point type; for `Point_d`, `K`}
   \cgalParamNEnd
   \cgalParamNBegin{duplicates}
     \cgalParamDescription{what to do with coincident points}
@@ -58,7 +61,8 @@ position `i` of `points`. Fewer than two sites give no edge.
 \cgalNamedParamsEnd
 
 \returns the output iterator after the last edge
-\throws Invalid_input if a coordinate is not finite, or on duplicates with `Duplicates_policy::reject`
+\throws Invalid_input if a coordinate is not finite, on duplicates with `Duplicates_policy::reject`,
+        if `Point_d` points have different dimensions or more than 6 coordinates
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class OutputIterator,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -72,7 +76,8 @@ OutputIterator delaunay_triangulation_edges(const PointRange& points, OutputIter
 /*!
 \ingroup PkgProximityGraphsRef
 
-computes the edges of the Delaunay triangulation that \cgal builds for a 2D or 3D point set and returns it as an `Edge_list` (edges and duplicate groups).
+computes the edges of the Delaunay triangulation that \cgal builds for a 2D or 3D point set, or for
+`Point_d` points in at most 6 dimensions, and returns it as an `Edge_list` (edges and duplicate groups).
 The parameters are those of `delaunay_triangulation_edges()`.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,

@@ -13,6 +13,7 @@
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_2.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_3.h>
 #include <CGAL/Proximity_graphs/parameters.h>
+#include <CGAL/Proximity_graphs/internal/Delaunay_graph_d.h>
 #include <CGAL/Proximity_graphs/internal/Graph_builder.h>
 #include <CGAL/Proximity_graphs/internal/Influence_front_end.h>
 #include <CGAL/Proximity_graphs/internal/Lune_graphs_d.h>
@@ -97,13 +98,14 @@ std::vector<Edge> run_graph(const Graph_builder<ConcurrencyTag, GT, D, Triangula
   return {};
 }
 
-// Points of any dimension (Point_d), without a triangulation; writes the edges to `out` and the
-// duplicate groups to the `duplicate_groups_output` parameter.
+// Points of any dimension (Point_d): the Delaunay graphs through CGAL's dD Delaunay triangulation
+// (at most 6 dimensions, Delaunay_graph_d.h), the others without a triangulation; writes the edges
+// to `out` and the duplicate groups to the `duplicate_groups_output` parameter.
 template <class ConcurrencyTag, class PointRange, class FT, class OutputIterator, class NP>
 OutputIterator dd_graph_of_points(const PointRange& range, Graph_kind kind, const FT& beta, OutputIterator out, const NP& np)
 {
   if(kind == Graph_kind::triangulation_edges || kind == Graph_kind::delaunay)
-    throw Invalid_input("the Delaunay graphs are computed for 2D and 3D points only");
+    return delaunay_graph_of_points_d<ConcurrencyTag>(range, kind == Graph_kind::triangulation_edges, out, np);
   if(kind == Graph_kind::lune) check_beta(beta);
   const auto input = read_input_sites(range, np);
   report_duplicate_groups(input.duplicate_groups, np);
