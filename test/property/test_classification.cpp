@@ -1,6 +1,6 @@
 // Property tests of the nearest-neighbour classifier, proximity-graph editing, cleaning and
 // Wilson's editing against the exact brute-force oracle (test/oracle/classification_oracle.h) in
-// 2D, 3D (Epick points) and 5D (Epick_d), on the degenerate families of test/generators
+// 2D, 3D (Epick points) and 5D (Epick_d), Delaunay editing keeping the 1-NN decision included, on the degenerate families of test/generators
 // (grids, co-circular and co-spherical points, duplicates, collinear sets, 1-ulp perturbations,
 // huge and tiny coordinates) with random and spatially coherent labels.
 //
@@ -10,6 +10,7 @@
 
 #include "generators/point_generators.h"
 #include "oracle/classification_oracle.h"
+#include "oracle/delaunay_oracle_dd.h"
 #include "oracle/exact_oracle.h"
 #include "oracle/influence_oracle.h"
 
@@ -152,7 +153,9 @@ CO::Neighbors oracle_neighbors(const Arrays<D>& all, const std::vector<std::size
   const CO::Points q = pg_influence_oracle::to_points(pts);
   const bool closed = o.neighborhood == PG::Neighborhood::closed;
   switch (o.graph) {
-  case PG::Training_graph::delaunay: return CO::expand(q, pg_oracle::delaunay_graph(pts), true);
+  case PG::Training_graph::delaunay:
+    if constexpr (D <= 3) return CO::expand(q, pg_oracle::delaunay_graph(pts), true);
+    else return CO::expand(q, pg_delaunay_oracle::delaunay_graph(pts), true); // exact LP: faster in dD
   case PG::Training_graph::gabriel: return CO::expand(q, pg_oracle::gabriel(pts, closed), true);
   case PG::Training_graph::relative_neighborhood: return CO::expand(q, pg_oracle::rng(pts, closed), true);
   case PG::Training_graph::sphere_of_influence:
@@ -182,7 +185,7 @@ std::vector<PG::Training_graph_options> graph_choices(std::size_t dimension)
 {
   std::vector<PG::Training_graph_options> g;
   PG::Training_graph_options o;
-  if (dimension <= 3) { o.graph = PG::Training_graph::delaunay; g.push_back(o); }
+  if (dimension <= 6) { o.graph = PG::Training_graph::delaunay; g.push_back(o); }
   o.graph = PG::Training_graph::gabriel; g.push_back(o);
   o.neighborhood = PG::Neighborhood::closed; g.push_back(o);
   o.neighborhood = PG::Neighborhood::open;
