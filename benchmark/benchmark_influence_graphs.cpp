@@ -45,6 +45,7 @@
 
 #include <sys/mman.h>
 #include "clocks.h"
+#include "edge_hash.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -149,22 +150,6 @@ std::vector<Point> make_points(const Dataset& d)
 
 // ---------------------------------------------------------------------------------------------
 // what a child reports to the parent
-
-std::uint64_t mix(std::uint64_t h, std::uint64_t x)
-{
-  // splitmix64 finaliser over the running hash: order-dependent, good enough to detect a change
-  h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  h ^= h >> 30; h *= 0xbf58476d1ce4e5b9ull;
-  h ^= h >> 27; h *= 0x94d049bb133111ebull;
-  return h ^ (h >> 31);
-}
-
-std::uint64_t edges_hash(const std::vector<PG::Edge>& edges)
-{
-  std::uint64_t h = edges.size();
-  for(const PG::Edge& e : edges) h = mix(mix(h, e.first), e.second);
-  return h;
-}
 
 // Per point, a hash of its k neighbours as a set: the baselines order equal distances their own
 // way, and only the set is comparable.
