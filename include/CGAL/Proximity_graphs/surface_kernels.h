@@ -50,7 +50,9 @@ public:
     cut_ = std::sqrt(-std::log(theta_epsilon));
   }
 
+  /// the weight function
   Surface_kernel kernel() const { return kernel_; }
+  /// the Gaussian cut-off
   double theta_epsilon() const { return theta_epsilon_; }
 
   /// the weight of a point at distance `d` >= 0 for the bandwidth `h` > 0

@@ -28,6 +28,8 @@ the samples at the k sites nearest to it). Pass the result to `edit_training_set
 \tparam ConcurrencyTag passed to the graph construction
 \tparam PointRange a range of points (through `point_map`) of any dimension; `Training_graph::delaunay`
         needs `Point_2`, `Point_3` or a `Point_d` of at most 6 dimensions
+\param points the training samples
+\param graph the graph and its parameters
 \param np the named parameters of the graph functions (`point_map`, `geom_traits`)
 \throws Invalid_input as the graph functions, for example with fewer than `r + 1` sites for the r-SIG
 */

@@ -90,6 +90,9 @@ limit), or until fewer samples are left than the graph needs.
 \tparam ConcurrencyTag passed to the graph construction
 \tparam PointRange a range of points (through `point_map`) of any dimension (see `edit_training_set()`)
 \tparam LabelRange a range of labels, one per point, with `operator<` and `operator==`
+\param points the training samples
+\param labels their labels, one per sample
+\param options the graph, the fraction and the rounds
 \param np the named parameters of the graph functions (`point_map`, `geom_traits`)
 \throws Invalid_input on bad points, a label count that differs from the point count, fewer than two
         classes, a fraction outside [0, 1], or a first round whose graph cannot be built

@@ -41,6 +41,9 @@ same rule.
 \tparam PointRange a range of points (through `point_map`) of any dimension; `Training_graph::delaunay`
         needs `Point_2` or `Point_3` (or a `Point_d` of at most 6 dimensions)
 \tparam LabelRange a range of labels, one per point, with `operator<` and `operator==`
+\param points the training samples
+\param labels their labels, one per sample
+\param graph the graph and its parameters
 \param np the named parameters of the graph functions (`point_map`, `geom_traits`)
 \throws Invalid_input on bad points (see the graph functions), a label count that differs from the
         point count, fewer than two classes, or a graph that cannot be built for the input (for example
