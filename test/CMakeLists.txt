@@ -2,7 +2,7 @@ find_package(Catch2 2 REQUIRED)
 
 # Unit tests of the predicates, parameters and API surface (several kernels and point ranges).
 add_executable(test_api test_main.cpp test_headers.cpp test_predicates.cpp test_api.cpp test_influence_api.cpp test_table_reader.cpp
-                        test_classification_api.cpp test_surface_blocks.cpp)
+                        test_classification_api.cpp test_surface.cpp)
 target_link_libraries(test_api PRIVATE pg_with_tbb Catch2::Catch2)
 add_test(NAME api COMMAND test_api)
 set_tests_properties(api PROPERTIES LABELS "unit")

@@ -21,5 +21,6 @@
 #include <CGAL/Proximity_graphs/training_set_cleaning.h>
 #include <CGAL/Proximity_graphs/training_set_editing.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
+#include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
 #include <CGAL/Proximity_graphs/training_neighborhoods.h>

@@ -1,0 +1,410 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PROXIMITY_GRAPHS_POINT_SET_SURFACE_3_H
+#define CGAL_PROXIMITY_GRAPHS_POINT_SET_SURFACE_3_H
+
+#include <CGAL/Proximity_graphs/Invalid_input.h>
+#include <CGAL/Proximity_graphs/internal/Point_kd_tree.h>
+#include <CGAL/Proximity_graphs/smallest_eigenvector.h>
+#include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
+#include <CGAL/Proximity_graphs/surface_kernels.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Proximity_graphs {
+
+/*!
+\ingroup PkgProximityGraphsRef
+How the weight of a cloud point for a location x is measured.
+*/
+enum class Surface_distance
+{
+  euclidean, ///< the distance from x
+  geodesic   ///< along the r-sphere-of-influence graph: hop-weighted path lengths from x's nearest edge
+};
+
+/*!
+\ingroup PkgProximityGraphsRef
+Options of `Point_set_surface_3`.
+*/
+struct Point_set_surface_options
+{
+  /// the weight function
+  Surface_kernel kernel = Surface_kernel::gaussian;
+  /// the Gaussian cut-off \f$ \theta_\varepsilon \f$, also used by the automatic bandwidth
+  double theta_epsilon = 1e-4;
+  /// Euclidean or geodesic weights
+  Surface_distance distance = Surface_distance::geodesic;
+  /// r of the r-sphere-of-influence graph; 1 makes the sampling density noisy on noisy scans
+  /// (the nearest neighbour of a point can be very close), 3 is a robust default
+  std::size_t r = 3;
+  /// the scale of the automatic bandwidth (\f$ \eta \f$ of the text; 1 is neutral)
+  double eta = 1;
+  /// a fixed bandwidth h instead of the automatic one, if positive
+  double bandwidth = 0;
+  /// whether locations far from their average relative to the sampling density are outside the surface
+  bool detect_boundary = true;
+};
+
+/*!
+\ingroup PkgProximityGraphsRef
+
+The surface defined by a point cloud in 3D as the zero set of the implicit function
+\f$ f(x) = n(x) \cdot (a(x) - x) \f$: \f$ a(x) \f$ is the weighted average of the cloud points,
+\f$ n(x) \f$ the direction of least weighted covariance about \f$ a(x) \f$ (the smallest eigenvector of the
+centred covariance matrix), the weights a kernel of the distance from x, in double precision.
+
+The r-sphere-of-influence graph of the cloud serves three purposes. The nearest cloud point
+\f$ p_1^* \f$ of x and the closest point \f$ \hat p \f$ to x on the graph edges at \f$ p_1^* \f$ (an edge
+\f$ p_1^* p_2^* \f$) locate x on the cloud. The sampling density there,
+\f$ r(x) \f$, interpolates the longest edge lengths at \f$ p_1^* \f$ and \f$ p_2^* \f$ (divided by r); the
+automatic bandwidth makes a point at distance \f$ \eta\, r(x) \f$ get the weight
+\f$ \theta_\varepsilon \f$. With geodesic distances the distance to a cloud point p is the
+hop-weighted shortest-path distance from \f$ p_1^* \f$ and \f$ p_2^* \f$ (path length times number of edges),
+interpolated along the edge, so that points close in space but far along the cloud (the other side
+of a thin sheet, the far wall of a cavity) get little weight. With boundary detection, a location
+with \f$ |f(x)| \le \varepsilon \f$ whose average is at least \f$ 2r(x) \f$ away is not on the surface:
+\f$ \hat f(x) = \|x - a(x)\| \f$ there.
+
+The sign of \f$ n(x) \f$ (so of f) is not oriented; the zero set and the projection do not depend on it.
+
+\tparam Kernel a \cgal kernel with `double` coordinates (default `CGAL::Epick`)
+*/
+template <class Kernel = CGAL::Epick>
+class Point_set_surface_3
+{
+public:
+  /// the point type
+  typedef typename Kernel::Point_3 Point_3;
+  /// the vector type
+  typedef typename Kernel::Vector_3 Vector_3;
+
+  /// what one evaluation finds out about a location
+  struct Evaluation
+  {
+    /// \f$ \hat f(x) \f$ (\f$ f(x) \f$ without boundary detection)
+    double value = 0;
+    /// \f$ f(x) \f$
+    double raw_value = 0;
+    /// the weighted average \f$ a(x) \f$
+    Point_3 average;
+    /// the unit normal \f$ n(x) \f$
+    Vector_3 normal;
+    /// the bandwidth used
+    double bandwidth = 0;
+    /// the sampling density \f$ r(x) \f$
+    double sampling_radius = 0;
+    /// how many cloud points have a positive weight
+    std::size_t support = 0;
+    /// false where boundary detection puts x outside the surface
+    bool inside = true;
+  };
+
+  /*!
+  builds the surface of `points`, with its r-sphere-of-influence graph and a kd-tree.
+  \throws Invalid_input if there are fewer than `options.r + 1` distinct points, a coordinate is not
+          finite, or an option is out of range (r = 0, `eta` or `theta_epsilon` not positive, ...)
+  */
+  template <class PointRange>
+  explicit Point_set_surface_3(const PointRange& points, const Point_set_surface_options& options = {})
+    : options_(options), weight_(options.kernel, options.theta_epsilon)
+  {
+    if(!(options.eta > 0) || !std::isfinite(options.eta)) throw Invalid_input("eta must be a positive number");
+    if(!(options.bandwidth >= 0) || !std::isfinite(options.bandwidth))
+      throw Invalid_input("the bandwidth must be 0 (automatic) or a positive number");
+    for(const Point_3& p : points) {
+      for(int k = 0; k < 3; ++k) {
+        coordinates_.push_back(CGAL::to_double(p[k]));
+        if(!std::isfinite(coordinates_.back()))
+          throw Invalid_input("point " + std::to_string(size()) + " has a coordinate that is not a finite number");
+      }
+    }
+    const std::size_t n = size();
+    const Influence_graph g = make_r_sphere_of_influence_graph(points, options.r);
+    // Coincident points: every member of a group is reached through its representative.
+    representative_.resize(n);
+    for(std::size_t i = 0; i < n; ++i) representative_[i] = i;
+    for(const auto& group : g.duplicate_groups)
+      for(std::size_t i : group) representative_[i] = group.front();
+    members_.assign(n, {});
+    for(std::size_t i = 0; i < n; ++i) members_[representative_[i]].push_back(std::uint32_t(i));
+    // Adjacency (real edges, both ways) with lengths, and the longest edge at each point.
+    start_.assign(n + 1, 0);
+    for(const Edge& e : g.real_edges()) {
+      ++start_[e.first + 1];
+      ++start_[e.second + 1];
+    }
+    for(std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+    neighbor_.resize(start_[n]);
+    length_.resize(start_[n]);
+    std::vector<std::size_t> cursor(start_.begin(), start_.end() - 1);
+    longest_.assign(n, 0.0);
+    for(const Edge& e : g.real_edges()) {
+      const double l = std::sqrt(squared_distance(at(e.first), at(e.second)));
+      for(const auto& [a, b] : {std::make_pair(e.first, e.second), std::make_pair(e.second, e.first)}) {
+        neighbor_[cursor[a]] = std::uint32_t(b);
+        length_[cursor[a]++] = l;
+        longest_[a] = (std::max)(longest_[a], l);
+      }
+    }
+    for(std::size_t i = 0; i < n; ++i) longest_[i] = longest_[representative_[i]];
+    std::vector<internal::Point_kd_tree::Id> ids(n);
+    for(std::size_t i = 0; i < n; ++i) ids[i] = internal::Point_kd_tree::Id(i);
+    tree_ = std::make_unique<internal::Point_kd_tree>(3, coordinates_, ids);
+  }
+
+  /// number of cloud points
+  std::size_t size() const { return coordinates_.size() / 3; }
+  /// the options
+  const Point_set_surface_options& options() const { return options_; }
+
+  /// \f$ \hat f(x) \f$: negative, zero or positive on the two sides of the surface (up to the orientation of n)
+  double operator()(const Point_3& x) const { return evaluate(x).value; }
+
+  /// evaluates the surface's function and its ingredients at `x`
+  Evaluation evaluate(const Point_3& x) const
+  {
+    const std::array<double, 3> q{{CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z())}};
+    const Location loc = locate(q);
+    Evaluation result;
+    result.sampling_radius = loc.radius;
+    result.bandwidth = options_.bandwidth > 0 ? options_.bandwidth
+                                              : weight_.bandwidth_for_support(options_.eta * loc.radius);
+    const double support = weight_.support(result.bandwidth);
+    // The weighted average and covariance, accumulated about the nearest point for accuracy.
+    const double* o = at(loc.first);
+    double total = 0, s[3] = {0, 0, 0}, m[6] = {0, 0, 0, 0, 0, 0};
+    const auto add = [&](std::size_t i, double distance) {
+      const double w = weight_(distance, result.bandwidth);
+      if(!(w > 0)) return;
+      const double* p = at(i);
+      const double d[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
+      total += w;
+      for(int k = 0; k < 3; ++k) s[k] += w * d[k];
+      m[0] += w * d[0] * d[0];
+      m[1] += w * d[0] * d[1];
+      m[2] += w * d[0] * d[2];
+      m[3] += w * d[1] * d[1];
+      m[4] += w * d[1] * d[2];
+      m[5] += w * d[2] * d[2];
+      ++result.support;
+    };
+    if(options_.distance == Surface_distance::euclidean)
+      tree_->for_each_in_ball(q.data(), support * support * (1 + 1e-12), [&](std::size_t position, double d2) {
+        add(tree_->order()[position], std::sqrt(d2));
+      });
+    else
+      geodesic_neighbors(loc, support, add);
+    if(!(total > 0)) { // nothing within the support: the nearest point alone
+      add(loc.first, 0);
+    }
+    double c[3];
+    for(int k = 0; k < 3; ++k) c[k] = s[k] / total;
+    // Centred covariance: sum w (d - c)(d - c)^T = M - total c c^T.
+    const Symmetric_matrix_3 b{{m[0] - total * c[0] * c[0], m[1] - total * c[0] * c[1], m[2] - total * c[0] * c[2],
+                                m[3] - total * c[1] * c[1], m[4] - total * c[1] * c[2], m[5] - total * c[2] * c[2]}};
+    const Smallest_eigenpair_3 e = smallest_eigenpair(b);
+    const double a[3] = {o[0] + c[0], o[1] + c[1], o[2] + c[2]};
+    result.average = Point_3(a[0], a[1], a[2]);
+    result.normal = Vector_3(e.vector[0], e.vector[1], e.vector[2]);
+    result.raw_value = e.vector[0] * (a[0] - q[0]) + e.vector[1] * (a[1] - q[1]) + e.vector[2] * (a[2] - q[2]);
+    result.value = result.raw_value;
+    if(options_.detect_boundary) {
+      const double away = std::sqrt((a[0] - q[0]) * (a[0] - q[0]) + (a[1] - q[1]) * (a[1] - q[1]) + (a[2] - q[2]) * (a[2] - q[2]));
+      // |f| small while the average is far: x is beside the cloud, past its rim.
+      const double epsilon = 1e-3 * loc.radius;
+      if(!(std::abs(result.raw_value) > epsilon || away < 2 * loc.radius)) {
+        result.value = away;
+        result.inside = false;
+      }
+    }
+    return result;
+  }
+
+  /*!
+  projects `x` onto the surface by steps \f$ x \leftarrow x + f(x)\, n(x) \f$ until the step is below
+  `tolerance` times the local sampling density; nothing when that does not happen within
+  `max_iterations` steps or when the point reached is outside a detected boundary.
+  */
+  std::optional<Point_3> project(const Point_3& x, std::size_t max_iterations = 50, double tolerance = 1e-6) const
+  {
+    Point_3 y = x;
+    for(std::size_t i = 0; i < max_iterations; ++i) {
+      const Evaluation e = evaluate(y);
+      if(!e.inside) return std::nullopt;
+      y = y + e.raw_value * e.normal;
+      if(std::abs(e.raw_value) <= tolerance * e.sampling_radius) return y;
+    }
+    return std::nullopt;
+  }
+
+private:
+  struct Location
+  {
+    std::size_t first = 0, second = 0; // p1* and p2*
+    double along = 0;                  // |p^ - p1*| / |p2* - p1*|
+    double to_first = 0, to_second = 0; // |p^ - p1*|, |p^ - p2*|
+    double radius = 0;                 // r(x)
+  };
+
+  const double* at(std::size_t i) const { return coordinates_.data() + 3 * i; }
+  static double squared_distance(const double* a, const double* b)
+  {
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+  }
+
+  // p1*, the closest point p^ on its edges, p2* and r(x) (7.8).
+  Location locate(const std::array<double, 3>& q) const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t nearest = 0;
+    tree_->nearest_first(
+      q.data(),
+      [&](const double* lo, const double* hi) {
+        double d2 = 0;
+        for(int k = 0; k < 3; ++k) {
+          const double t = q[std::size_t(k)] < lo[k] ? lo[k] - q[std::size_t(k)]
+                                                      : (q[std::size_t(k)] > hi[k] ? q[std::size_t(k)] - hi[k] : 0.0);
+          d2 += t * t;
+        }
+        return d2 > best;
+      },
+      [&](std::size_t begin, std::size_t end) {
+        for(std::size_t i = begin; i < end; ++i) {
+          const double d2 = squared_distance(q.data(), tree_->point(i));
+          if(d2 < best) {
+            best = d2;
+            nearest = tree_->order()[i];
+          }
+        }
+      });
+    Location loc;
+    loc.first = loc.second = representative_[nearest];
+    const double* p = at(loc.first);
+    double best_on_edge = std::numeric_limits<double>::infinity();
+    for(std::size_t k = start_[loc.first]; k < start_[loc.first + 1]; ++k) {
+      const double* r = at(neighbor_[k]);
+      const double e[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+      const double len2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+      double t = ((q[0] - p[0]) * e[0] + (q[1] - p[1]) * e[1] + (q[2] - p[2]) * e[2]) / len2;
+      t = (std::max)(0.0, (std::min)(1.0, t));
+      const double h[3] = {p[0] + t * e[0], p[1] + t * e[1], p[2] + t * e[2]};
+      const double d2 = squared_distance(q.data(), h);
+      if(d2 < best_on_edge) {
+        best_on_edge = d2;
+        loc.second = neighbor_[k];
+        loc.along = t;
+        loc.to_first = t * length_[k];
+        loc.to_second = (1 - t) * length_[k];
+      }
+    }
+    const double r = double(options_.r);
+    loc.radius = loc.second == loc.first
+                   ? longest_[loc.first] / r
+                   : ((1 - loc.along) * longest_[loc.first] + loc.along * longest_[loc.second]) / r;
+    if(!(loc.radius > 0)) loc.radius = std::sqrt(best) + std::numeric_limits<double>::min(); // isolated point
+    return loc;
+  }
+
+  // Calls add(i, d_geo(x, i)) for the cloud points i whose interpolated hop-weighted distance
+  // (7.7) is within `support`: a Dijkstra search on path lengths from p1* and from p2*, cut where
+  // the path length alone exceeds the support (the hop-weighted distance is at least that).
+  template <class Add>
+  void geodesic_neighbors(const Location& loc, double support, const Add& add) const
+  {
+    struct Reach { double length; std::size_t hops; };
+    const auto search = [&](std::size_t source, double offset, std::vector<std::pair<std::uint32_t, Reach>>& out) {
+      typedef std::pair<double, std::uint32_t> Item;
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+      std::vector<std::pair<std::uint32_t, Reach>> seen; // small: the support holds few points
+      const auto find = [&](std::uint32_t v) -> Reach* {
+        for(auto& s : seen)
+          if(s.first == v) return &s.second;
+        return nullptr;
+      };
+      seen.push_back({std::uint32_t(source), Reach{0, 0}});
+      heap.push({0.0, std::uint32_t(source)});
+      while(!heap.empty()) {
+        const auto [d, v] = heap.top();
+        heap.pop();
+        const Reach here = *find(v);
+        if(d > here.length) continue;
+        out.push_back({v, here});
+        for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) {
+          const double nd = d + length_[k];
+          if(nd + offset > support) continue;
+          Reach* there = find(neighbor_[k]);
+          if(there == nullptr) {
+            seen.push_back({neighbor_[k], Reach{nd, here.hops + 1}});
+            heap.push({nd, neighbor_[k]});
+          } else if(nd < there->length || (nd == there->length && here.hops + 1 < there->hops)) {
+            *there = Reach{nd, here.hops + 1};
+            heap.push({nd, neighbor_[k]});
+          }
+        }
+      }
+    };
+    std::vector<std::pair<std::uint32_t, Reach>> from_first, from_second;
+    search(loc.first, loc.to_first, from_first);
+    if(loc.second != loc.first) search(loc.second, loc.to_second, from_second);
+    const double inf = std::numeric_limits<double>::infinity();
+    const auto hop_weighted = [](const Reach& r) { return r.length * double((std::max)(std::size_t(1), r.hops)); };
+    // d_geo = (1 - a)(d(p1*, p) + |p^ - p1*|) + a (d(p2*, p) + |p^ - p2*|); a point reached from one
+    // side only is taken at its distance from that side.
+    std::vector<std::pair<std::uint32_t, double>> distance;
+    for(const auto& [v, r] : from_first) distance.push_back({v, inf});
+    for(const auto& [v, r] : from_second) distance.push_back({v, inf});
+    std::sort(distance.begin(), distance.end());
+    distance.erase(std::unique(distance.begin(), distance.end(),
+                               [](const auto& a, const auto& b) { return a.first == b.first; }),
+                   distance.end());
+    const auto lookup = [](const std::vector<std::pair<std::uint32_t, Reach>>& list, std::uint32_t v) -> const Reach* {
+      for(const auto& s : list)
+        if(s.first == v) return &s.second;
+      return nullptr;
+    };
+    for(auto& [v, d] : distance) {
+      const Reach* a = lookup(from_first, v);
+      const Reach* b = lookup(from_second, v);
+      const double da = a ? hop_weighted(*a) + loc.to_first : inf, db = b ? hop_weighted(*b) + loc.to_second : inf;
+      d = (a && b) ? (1 - loc.along) * da + loc.along * db : (a ? da : db);
+      if(d <= support)
+        for(std::uint32_t member : members_[v]) add(member, d);
+    }
+  }
+
+  Point_set_surface_options options_;
+  Surface_weight weight_;
+  std::vector<double> coordinates_;              // 3 per point
+  std::vector<std::size_t> representative_;      // the lowest index of each point's group of coincident points
+  std::vector<std::vector<std::uint32_t>> members_; // of each representative
+  std::vector<std::size_t> start_;               // adjacency (CSR) of the r-SIG's real edges
+  std::vector<std::uint32_t> neighbor_;
+  std::vector<double> length_;
+  std::vector<double> longest_;                  // the longest edge at each point
+  std::unique_ptr<internal::Point_kd_tree> tree_;
+};
+
+} // namespace Proximity_graphs
+} // namespace CGAL
+
+#endif // CGAL_PROXIMITY_GRAPHS_POINT_SET_SURFACE_3_H
