@@ -3,7 +3,8 @@
 // of diagonal matrices), including nearly equal eigenvalues, rank-deficient matrices and extreme
 // scales, and special cases. The weight functions: shape, support and closed forms. The surface:
 // projection onto a noisy sphere, two sheets closer than the bandwidth (geodesic against
-// Euclidean weights), a plane with a hole (boundary detection), a fixed bandwidth, errors.
+// Euclidean weights), a plane with a hole (boundary detection), a fixed bandwidth, errors, and the
+// orientation of the normals on two separate spheres.
 
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
@@ -211,4 +212,34 @@ TEST_CASE("surface: a plane, its hole, a fixed bandwidth and bad input", "[surfa
   CHECK_THROWS_AS(PG::Point_set_surface_3<>(std::vector<Point_3>{Point_3(0, 0, std::nan("")), Point_3(1, 0, 0),
                                                                    Point_3(0, 1, 0), Point_3(1, 1, 0), Point_3(2, 2, 0)}),
                   PG::Invalid_input);
+}
+
+TEST_CASE("surface: oriented normals give f one sign on each side", "[surface]")
+{
+  std::mt19937_64 g(14);
+  std::vector<Point_3> cloud = noisy_sphere(4000, 0.002, g);
+  // A second, separate sphere: the orientation runs per connected component.
+  for(const Point_3& p : noisy_sphere(2000, 0.002, g)) cloud.emplace_back(p.x() * 0.5 + 3, p.y() * 0.5, p.z() * 0.5);
+  std::normal_distribution<double> normal(0, 1);
+  for(PG::Surface_distance distance : {PG::Surface_distance::euclidean, PG::Surface_distance::geodesic}) {
+    PG::Point_set_surface_options o;
+    o.distance = distance;
+    o.eta = 3;
+    o.detect_boundary = false;
+    const PG::Point_set_surface_3<> surface(cloud, o);
+    std::size_t outside_negative = 0, inside_positive = 0;
+    for(int i = 0; i < 300; ++i) {
+      const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
+      const double cx = i % 2 ? 0 : 3, s = i % 2 ? 1 : 0.5;
+      outside_negative += surface(Point_3(cx + 1.03 * s * x / l, 1.03 * s * y / l, 1.03 * s * z / l)) < 0 ? 1 : 0;
+      inside_positive += surface(Point_3(cx + 0.97 * s * x / l, 0.97 * s * y / l, 0.97 * s * z / l)) > 0 ? 1 : 0;
+    }
+    // Outward normals: a(x) - x points inwards outside the sphere (f < 0), outwards inside (f > 0).
+    CHECK(outside_negative == 300);
+    CHECK(inside_positive == 300);
+  }
+  PG::Point_set_surface_options o;
+  o.orient_normals = false;
+  const PG::Point_set_surface_3<> unoriented(cloud, o);
+  CHECK(std::abs(unoriented(Point_3(1.03, 0, 0))) > 0);
 }

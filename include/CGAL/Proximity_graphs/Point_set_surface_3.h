@@ -63,6 +63,8 @@ struct Point_set_surface_options
   double bandwidth = 0;
   /// whether locations far from their average relative to the sampling density are outside the surface
   bool detect_boundary = true;
+  /// whether the normals are oriented consistently over the cloud, so that f has one sign on each side
+  bool orient_normals = true;
 };
 
 /*!
@@ -85,7 +87,13 @@ of a thin sheet, the far wall of a cavity) get little weight. With boundary dete
 with \f$ |f(x)| \le \varepsilon \f$ whose average is at least \f$ 2r(x) \f$ away is not on the surface:
 \f$ \hat f(x) = \|x - a(x)\| \f$ there.
 
-The sign of \f$ n(x) \f$ (so of f) is not oriented; the zero set and the projection do not depend on it.
+With `orient_normals` (the default) the sign of \f$ n(x) \f$ follows normals oriented consistently over the
+cloud: the normal of each point (the unoriented \f$ n \f$ at the point) is propagated along a minimum
+spanning tree of the r-SIG with edge costs \f$ 1 - |n_i \cdot n_j| \f$ (Hoppe's method), from the
+highest point of each connected component, whose normal is made to point upwards (+z); so f has
+one sign on each side of the surface, and on a closed cloud the normals point outwards. Clouds with
+holes or several pieces are handled component by component. The zero set and the projection do
+not depend on the orientation.
 
 \tparam Kernel a \cgal kernel with `double` coordinates (default `CGAL::Epick`)
 */
@@ -170,6 +178,7 @@ public:
     std::vector<internal::Point_kd_tree::Id> ids(n);
     for(std::size_t i = 0; i < n; ++i) ids[i] = internal::Point_kd_tree::Id(i);
     tree_ = std::make_unique<internal::Point_kd_tree>(3, coordinates_, ids);
+    if(options.orient_normals) orient_normals();
   }
 
   /// number of cloud points
@@ -222,7 +231,15 @@ public:
     // Centred covariance: sum w (d - c)(d - c)^T = M - total c c^T.
     const Symmetric_matrix_3 b{{m[0] - total * c[0] * c[0], m[1] - total * c[0] * c[1], m[2] - total * c[0] * c[2],
                                 m[3] - total * c[1] * c[1], m[4] - total * c[1] * c[2], m[5] - total * c[2] * c[2]}};
-    const Smallest_eigenpair_3 e = smallest_eigenpair(b);
+    Smallest_eigenpair_3 e = smallest_eigenpair(b);
+    if(!oriented_.empty()) { // the sign of the oriented normals at p1* and p2*, interpolated
+      double reference = 0;
+      for(int k = 0; k < 3; ++k)
+        reference += e.vector[std::size_t(k)] * ((1 - loc.along) * oriented_[3 * loc.first + std::size_t(k)] +
+                                                 loc.along * oriented_[3 * loc.second + std::size_t(k)]);
+      if(reference < 0)
+        for(double& v : e.vector) v = -v;
+    }
     const double a[3] = {o[0] + c[0], o[1] + c[1], o[2] + c[2]};
     result.average = Point_3(a[0], a[1], a[2]);
     result.normal = Vector_3(e.vector[0], e.vector[1], e.vector[2]);
@@ -258,6 +275,56 @@ public:
   }
 
 private:
+  // Hoppe's propagation: Prim's algorithm on the r-SIG with costs 1 - |n_i . n_j|, one tree per
+  // connected component, rooted at its highest point with its normal turned upwards; each point's
+  // normal is flipped to agree with its parent's.
+  void orient_normals()
+  {
+    const std::size_t n = size();
+    std::vector<double> normal(3 * n, 0.0);
+    for(std::size_t i = 0; i < n; ++i) {
+      if(representative_[i] != i) continue;
+      const Evaluation e = evaluate(Point_3(at(i)[0], at(i)[1], at(i)[2]));
+      normal[3 * i] = e.normal.x();
+      normal[3 * i + 1] = e.normal.y();
+      normal[3 * i + 2] = e.normal.z();
+    }
+    std::vector<char> done(n, 0);
+    std::vector<std::size_t> by_height;
+    for(std::size_t i = 0; i < n; ++i)
+      if(representative_[i] == i) by_height.push_back(i);
+    std::sort(by_height.begin(), by_height.end(), [&](std::size_t a, std::size_t b) {
+      return at(a)[2] != at(b)[2] ? at(a)[2] > at(b)[2] : a < b;
+    });
+    typedef std::pair<double, std::pair<std::uint32_t, std::uint32_t>> Item; // cost, (vertex, parent)
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    for(std::size_t root : by_height) {
+      if(done[root]) continue;
+      if(normal[3 * root + 2] < 0)
+        for(int k = 0; k < 3; ++k) normal[3 * root + std::size_t(k)] = -normal[3 * root + std::size_t(k)];
+      heap.push({0.0, {std::uint32_t(root), std::uint32_t(root)}});
+      while(!heap.empty()) {
+        const std::pair<std::uint32_t, std::uint32_t> edge = heap.top().second;
+        heap.pop();
+        const std::size_t v = edge.first, parent = edge.second;
+        if(done[v]) continue;
+        done[v] = 1;
+        double agreement = 0;
+        for(int k = 0; k < 3; ++k) agreement += normal[3 * v + std::size_t(k)] * normal[3 * parent + std::size_t(k)];
+        if(agreement < 0)
+          for(int k = 0; k < 3; ++k) normal[3 * v + std::size_t(k)] = -normal[3 * v + std::size_t(k)];
+        for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) {
+          const std::size_t w = neighbor_[k];
+          if(done[w]) continue;
+          double c = 0;
+          for(int j = 0; j < 3; ++j) c += normal[3 * v + std::size_t(j)] * normal[3 * w + std::size_t(j)];
+          heap.push({1 - std::abs(c), {std::uint32_t(w), std::uint32_t(v)}});
+        }
+      }
+    }
+    oriented_ = std::move(normal);
+  }
+
   struct Location
   {
     std::size_t first = 0, second = 0; // p1* and p2*
@@ -402,6 +469,7 @@ private:
   std::vector<double> length_;
   std::vector<double> longest_;                  // the longest edge at each point
   std::unique_ptr<internal::Point_kd_tree> tree_;
+  std::vector<double> oriented_; // 3 per point: the oriented normals (of representatives), empty if not oriented
 };
 
 } // namespace Proximity_graphs
