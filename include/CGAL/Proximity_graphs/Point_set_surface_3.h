@@ -14,7 +14,10 @@
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <array>
@@ -22,10 +25,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <queue>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -85,7 +90,8 @@ hop-weighted shortest-path distance from \f$ p_1^* \f$ and \f$ p_2^* \f$ (path l
 interpolated along the edge, so that points close in space but far along the cloud (the other side
 of a thin sheet, the far wall of a cavity) get little weight. With boundary detection, a location
 with \f$ |f(x)| \le \varepsilon \f$ whose average is at least \f$ 2r(x) \f$ away is not on the surface:
-\f$ \hat f(x) = \|x - a(x)\| \f$ there.
+\f$ \hat f(x) = \|x - a(x)\| \f$ there. A wide kernel (large \f$ \eta \f$) moves the average
+away from x also where the sampling is merely uneven, so on a closed cloud the test is best turned off.
 
 With `orient_normals` (the default) the sign of \f$ n(x) \f$ follows normals oriented consistently over the
 cloud: the normal of each point (the unoriented \f$ n \f$ at the point) is propagated along a minimum
@@ -105,6 +111,8 @@ public:
   typedef typename Kernel::Point_3 Point_3;
   /// the vector type
   typedef typename Kernel::Vector_3 Vector_3;
+  /// the ray type
+  typedef typename Kernel::Ray_3 Ray_3;
 
   /// what one evaluation finds out about a location
   struct Evaluation
@@ -121,6 +129,8 @@ public:
     double bandwidth = 0;
     /// the sampling density \f$ r(x) \f$
     double sampling_radius = 0;
+    /// the distance from x to the nearest cloud point
+    double nearest_distance = 0;
     /// how many cloud points have a positive weight
     std::size_t support = 0;
     /// false where boundary detection puts x outside the surface
@@ -128,57 +138,52 @@ public:
   };
 
   /*!
-  builds the surface of `points`, with its r-sphere-of-influence graph and a kd-tree.
+  builds the surface of `points`, with its r-sphere-of-influence graph (r = `options.r`) and a kd-tree.
+
+  \tparam PointRange a model of `ConstRange`; its value type is the key type of the point map
+  \param points the cloud
+  \param options the options of the surface
+  \param np optional named parameters among:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{point_map}
+      \cgalParamDescription{a property map from the range's value type to the points}
+      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a \cgal `Point_3`}
+      \cgalParamDefault{`CGAL::Identity_property_map`}
+    \cgalParamNEnd
+    \cgalParamNBegin{normal_map}
+      \cgalParamDescription{a property map to oriented normals of the points (of any length but zero),
+      for instance those of a scan; they decide the sign of \f$ n(x) \f$ instead of the propagation
+      of `Point_set_surface_options::orient_normals`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose value type is a \cgal `Vector_3`}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
   \throws Invalid_input if there are fewer than `options.r + 1` distinct points, a coordinate is not
-          finite, or an option is out of range (r = 0, `eta` or `theta_epsilon` not positive, ...)
+          finite, a given normal is zero or not finite, or an option is out of range (r = 0, `eta` or
+          `theta_epsilon` not positive, ...)
   */
-  template <class PointRange>
-  explicit Point_set_surface_3(const PointRange& points, const Point_set_surface_options& options = {})
+  template <class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  explicit Point_set_surface_3(const PointRange& points, const Point_set_surface_options& options = {},
+                               const NamedParameters& np = CGAL::parameters::default_values())
     : options_(options), weight_(options.kernel, options.theta_epsilon)
   {
-    if(!(options.eta > 0) || !std::isfinite(options.eta)) throw Invalid_input("eta must be a positive number");
-    if(!(options.bandwidth >= 0) || !std::isfinite(options.bandwidth))
-      throw Invalid_input("the bandwidth must be 0 (automatic) or a positive number");
-    for(const Point_3& p : points) {
-      for(int k = 0; k < 3; ++k) {
-        coordinates_.push_back(CGAL::to_double(p[k]));
-        if(!std::isfinite(coordinates_.back()))
-          throw Invalid_input("point " + std::to_string(size()) + " has a coordinate that is not a finite number");
-      }
-    }
-    const std::size_t n = size();
-    const Influence_graph g = make_r_sphere_of_influence_graph(points, options.r);
-    // Coincident points: every member of a group is reached through its representative.
-    representative_.resize(n);
-    for(std::size_t i = 0; i < n; ++i) representative_[i] = i;
-    for(const auto& group : g.duplicate_groups)
-      for(std::size_t i : group) representative_[i] = group.front();
-    members_.assign(n, {});
-    for(std::size_t i = 0; i < n; ++i) members_[representative_[i]].push_back(std::uint32_t(i));
-    // Adjacency (real edges, both ways) with lengths, and the longest edge at each point.
-    start_.assign(n + 1, 0);
-    for(const Edge& e : g.real_edges()) {
-      ++start_[e.first + 1];
-      ++start_[e.second + 1];
-    }
-    for(std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
-    neighbor_.resize(start_[n]);
-    length_.resize(start_[n]);
-    std::vector<std::size_t> cursor(start_.begin(), start_.end() - 1);
-    longest_.assign(n, 0.0);
-    for(const Edge& e : g.real_edges()) {
-      const double l = std::sqrt(squared_distance(at(e.first), at(e.second)));
-      for(const auto& [a, b] : {std::make_pair(e.first, e.second), std::make_pair(e.second, e.first)}) {
-        neighbor_[cursor[a]] = std::uint32_t(b);
-        length_[cursor[a]++] = l;
-        longest_[a] = (std::max)(longest_[a], l);
-      }
-    }
-    for(std::size_t i = 0; i < n; ++i) longest_[i] = longest_[representative_[i]];
-    std::vector<internal::Point_kd_tree::Id> ids(n);
-    for(std::size_t i = 0; i < n; ++i) ids[i] = internal::Point_kd_tree::Id(i);
-    tree_ = std::make_unique<internal::Point_kd_tree>(3, coordinates_, ids);
-    if(options.orient_normals) orient_normals();
+    initialize(points, nullptr, np);
+  }
+
+  /*!
+  builds the surface of `points` on an r-sphere-of-influence graph made before on the same points,
+  for instance a pruned one (`make_r_sphere_of_influence_graph()` with `prune_factor`): its real edges
+  are used and its r replaces `options.r`. The other parameters are those of the first constructor.
+  \throws Invalid_input also if `graph` was not made on as many points as `points` has
+  */
+  template <class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Point_set_surface_3(const PointRange& points, const Influence_graph& graph,
+                      const Point_set_surface_options& options = {},
+                      const NamedParameters& np = CGAL::parameters::default_values())
+    : options_(options), weight_(options.kernel, options.theta_epsilon)
+  {
+    options_.r = graph.r;
+    initialize(points, &graph, np);
   }
 
   /// number of cloud points
@@ -196,6 +201,7 @@ public:
     const Location loc = locate(q);
     Evaluation result;
     result.sampling_radius = loc.radius;
+    result.nearest_distance = loc.nearest_distance;
     result.bandwidth = options_.bandwidth > 0 ? options_.bandwidth
                                               : weight_.bandwidth_for_support(options_.eta * loc.radius);
     const double support = weight_.support(result.bandwidth);
@@ -259,22 +265,164 @@ public:
 
   /*!
   projects `x` onto the surface by steps \f$ x \leftarrow x + f(x)\, n(x) \f$ until the step is below
-  `tolerance` times the local sampling density; nothing when that does not happen within
-  `max_iterations` steps or when the point reached is outside a detected boundary.
+  `tolerance` times the local sampling density. Where f jumps across zero (its weights change
+  abruptly between the Voronoi cells of cloud points far apart), the steps can jump back and forth;
+  the zero between two such steps is then found by bisection and accepted if \f$ |f| \f$ is below a
+  tenth of the sampling density there. Nothing when neither happens within `max_iterations` steps,
+  or when the point reached is outside a detected boundary.
   */
   std::optional<Point_3> project(const Point_3& x, std::size_t max_iterations = 50, double tolerance = 1e-6) const
   {
     Point_3 y = x;
+    std::optional<std::pair<Point_3, double>> previous; // the last location and its f
     for(std::size_t i = 0; i < max_iterations; ++i) {
       const Evaluation e = evaluate(y);
       if(!e.inside) return std::nullopt;
-      y = y + e.raw_value * e.normal;
       if(std::abs(e.raw_value) <= tolerance * e.sampling_radius) return y;
+      if(previous && (previous->second < 0) != (e.raw_value < 0)) {
+        if(const std::optional<Point_3> zero = zero_between(previous->first, previous->second, y, tolerance)) return zero;
+      }
+      previous = std::make_pair(y, e.raw_value);
+      y = y + e.raw_value * e.normal;
     }
     return std::nullopt;
   }
 
+  /*!
+  the first point where the ray crosses the surface, nothing if it does not. The ray is followed through
+  the cloud's bounding box, widened by the largest support of the weights, in steps of half the
+  distance to the nearest cloud point or of \f$ |f| / 2 \f$ (whichever is smaller; at least a quarter
+  of the local sampling density \f$ r(x) \f$). A change of the sign of f between two steps is
+  narrowed by bisection to `tolerance` times \f$ r(x) \f$, and taken as a crossing only where
+  \f$ |f| \f$ is at most \f$ r(x) / 10 \f$ there (the sign of \f$ n(x) \f$ can also flip far from the cloud,
+  where f jumps) and the location is inside a detected boundary.
+  */
+  std::optional<Point_3> intersect(const Ray_3& ray, double tolerance = 1e-6) const
+  {
+    const Point_3 source = ray.source();
+    const Vector_3 direction = ray.to_vector();
+    const double length = std::sqrt(CGAL::to_double(direction.squared_length()));
+    if(!(length > 0) || !std::isfinite(length)) throw Invalid_input("the ray has no direction");
+    const double o[3] = {CGAL::to_double(source.x()), CGAL::to_double(source.y()), CGAL::to_double(source.z())};
+    const double u[3] = {CGAL::to_double(direction.x()) / length, CGAL::to_double(direction.y()) / length,
+                         CGAL::to_double(direction.z()) / length};
+    // Clip to the widened box (slab method); t is the distance from the source.
+    double enter = 0, leave = std::numeric_limits<double>::infinity();
+    for(int k = 0; k < 3; ++k) {
+      const double lo = box_[std::size_t(k)] - margin_, hi = box_[std::size_t(k) + 3] + margin_;
+      if(u[k] == 0) {
+        if(o[k] < lo || o[k] > hi) return std::nullopt;
+        continue;
+      }
+      double t0 = (lo - o[k]) / u[k], t1 = (hi - o[k]) / u[k];
+      if(t0 > t1) std::swap(t0, t1);
+      enter = (std::max)(enter, t0);
+      leave = (std::min)(leave, t1);
+    }
+    if(!(enter <= leave)) return std::nullopt;
+    const auto at_distance = [&](double t) { return Point_3(o[0] + t * u[0], o[1] + t * u[1], o[2] + t * u[2]); };
+    double t = enter;
+    Evaluation here = evaluate(at_distance(t));
+    while(t < leave) {
+      const double step = (std::max)(0.25 * here.sampling_radius,
+                                     0.5 * (std::min)(here.nearest_distance, std::abs(here.raw_value)));
+      const double next_t = (std::min)(leave, t + step);
+      const Evaluation next = evaluate(at_distance(next_t));
+      if((here.raw_value < 0) != (next.raw_value < 0)) {
+        if(const std::optional<Point_3> zero = zero_between(at_distance(t), here.raw_value, at_distance(next_t), tolerance))
+          return zero;
+      }
+      t = next_t;
+      here = next;
+    }
+    return std::nullopt;
+  }
+
+  /// the `i`-th cloud point (in input order)
+  Point_3 point(std::size_t i) const { return Point_3(at(i)[0], at(i)[1], at(i)[2]); }
+
+  /// whether the sign of \f$ n(x) \f$ follows oriented normals (propagated or given)
+  bool has_oriented_normals() const { return !oriented_.empty(); }
+
+  /// the bounding box of the cloud
+  CGAL::Bbox_3 bbox() const { return CGAL::Bbox_3(box_[0], box_[1], box_[2], box_[3], box_[4], box_[5]); }
+
+  /// the sampling density \f$ r \f$ at the `i`-th cloud point: its longest r-SIG edge divided by r
+  double sampling_radius(std::size_t i) const { return longest_[i] / double(options_.r); }
+
 private:
+  template <class PointRange, class NP>
+  void initialize(const PointRange& points, const Influence_graph* given, const NP& np)
+  {
+    typedef typename std::iterator_traits<typename PointRange::const_iterator>::value_type Value_type;
+    typedef typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::point_t, NP,
+                                                               CGAL::Identity_property_map<Value_type>>::type Point_map;
+    const Point_map point_map =
+      parameters::choose_parameter<Point_map>(parameters::get_parameter(np, CGAL::internal_np::point_map));
+    if(!(options_.eta > 0) || !std::isfinite(options_.eta)) throw Invalid_input("eta must be a positive number");
+    if(!(options_.bandwidth >= 0) || !std::isfinite(options_.bandwidth))
+      throw Invalid_input("the bandwidth must be 0 (automatic) or a positive number");
+    std::vector<Point_3> cloud;
+    for(const Value_type& value : points) {
+      const auto& p = get(point_map, value);
+      cloud.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      for(int k = 0; k < 3; ++k) {
+        coordinates_.push_back(cloud.back()[k]);
+        if(!std::isfinite(coordinates_.back()))
+          throw Invalid_input("point " + std::to_string(size() - 1) + " has a coordinate that is not a finite number");
+      }
+    }
+    const std::size_t n = size();
+    if(given != nullptr && given->number_of_points != n)
+      throw Invalid_input("the graph was made on " + std::to_string(given->number_of_points) + " points, the cloud has " +
+                          std::to_string(n));
+    const Influence_graph built = given != nullptr ? Influence_graph{} : make_r_sphere_of_influence_graph(cloud, options_.r);
+    const Influence_graph& g = given != nullptr ? *given : built;
+    // Coincident points: every member of a group is reached through its representative.
+    representative_.resize(n);
+    for(std::size_t i = 0; i < n; ++i) representative_[i] = i;
+    for(const auto& group : g.duplicate_groups)
+      for(std::size_t i : group) representative_[i] = group.front();
+    members_.assign(n, {});
+    for(std::size_t i = 0; i < n; ++i) members_[representative_[i]].push_back(std::uint32_t(i));
+    // Adjacency (real edges, both ways) with lengths, and the longest edge at each point.
+    start_.assign(n + 1, 0);
+    for(const Edge& e : g.real_edges()) {
+      ++start_[e.first + 1];
+      ++start_[e.second + 1];
+    }
+    for(std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+    neighbor_.resize(start_[n]);
+    length_.resize(start_[n]);
+    std::vector<std::size_t> cursor(start_.begin(), start_.end() - 1);
+    longest_.assign(n, 0.0);
+    for(const Edge& e : g.real_edges()) {
+      const double l = std::sqrt(squared_distance(at(e.first), at(e.second)));
+      for(const auto& [a, b] : {std::make_pair(e.first, e.second), std::make_pair(e.second, e.first)}) {
+        neighbor_[cursor[a]] = std::uint32_t(b);
+        length_[cursor[a]++] = l;
+        longest_[a] = (std::max)(longest_[a], l);
+      }
+    }
+    for(std::size_t i = 0; i < n; ++i) longest_[i] = longest_[representative_[i]];
+    std::vector<internal::Point_kd_tree::Id> ids(n);
+    for(std::size_t i = 0; i < n; ++i) ids[i] = internal::Point_kd_tree::Id(i);
+    tree_ = std::make_unique<internal::Point_kd_tree>(3, coordinates_, ids);
+    box_ = {{coordinates_[0], coordinates_[1], coordinates_[2], coordinates_[0], coordinates_[1], coordinates_[2]}};
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t k = 0; k < 3; ++k) {
+        box_[k] = (std::min)(box_[k], at(i)[k]);
+        box_[k + 3] = (std::max)(box_[k + 3], at(i)[k]);
+      }
+    const double widest = *std::max_element(longest_.begin(), longest_.end()) / double(options_.r);
+    margin_ = weight_.support(options_.bandwidth > 0 ? options_.bandwidth
+                                                     : weight_.bandwidth_for_support(options_.eta * widest));
+    if constexpr(!parameters::is_default_parameter<NP, CGAL::internal_np::normal_t>::value)
+      take_normals(points, parameters::get_parameter(np, CGAL::internal_np::normal_map));
+    else if(options_.orient_normals)
+      orient_normals();
+  }
+
   // Hoppe's propagation: Prim's algorithm on the r-SIG with costs 1 - |n_i . n_j|, one tree per
   // connected component, rooted at its highest point with its normal turned upwards; each point's
   // normal is flipped to agree with its parent's.
@@ -331,6 +479,7 @@ private:
     double along = 0;                  // |p^ - p1*| / |p2* - p1*|
     double to_first = 0, to_second = 0; // |p^ - p1*|, |p^ - p2*|
     double radius = 0;                 // r(x)
+    double nearest_distance = 0;       // |x - p1*|
   };
 
   const double* at(std::size_t i) const { return coordinates_.data() + 3 * i; }
@@ -340,6 +489,41 @@ private:
   }
 
   // p1*, the closest point p^ on its edges, p2* and r(x) (7.8).
+  // Bisection of the segment [a, b], with f(a) of sign opposite to f(b), down to `tolerance` times the
+  // sampling density; the point found is a zero if |f| is small there (not a jump of f across zero)
+  // and it is inside a detected boundary.
+  std::optional<Point_3> zero_between(const Point_3& a, double fa, const Point_3& b, double tolerance) const
+  {
+    Point_3 lo = a, hi = b;
+    const bool lo_negative = fa < 0;
+    Evaluation middle = evaluate(CGAL::midpoint(lo, hi));
+    for(int i = 0; i < 200 && std::sqrt(CGAL::to_double(CGAL::squared_distance(lo, hi))) > tolerance * middle.sampling_radius; ++i) {
+      const Point_3 m = CGAL::midpoint(lo, hi);
+      middle = evaluate(m);
+      ((middle.raw_value < 0) == lo_negative ? lo : hi) = m;
+    }
+    const Point_3 zero = CGAL::midpoint(lo, hi);
+    const Evaluation e = evaluate(zero);
+    if(e.inside && std::abs(e.raw_value) <= 0.1 * e.sampling_radius) return zero;
+    return std::nullopt;
+  }
+
+  template <class PointRange, class NormalMap>
+  void take_normals(const PointRange& points, const NormalMap& normal_map)
+  {
+    oriented_.assign(3 * size(), 0.0);
+    std::size_t i = 0;
+    for(const auto& value : points) {
+      const auto& v = get(normal_map, value);
+      const double c[3] = {CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())};
+      const double length = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+      if(!(length > 0) || !std::isfinite(length))
+        throw Invalid_input("the normal of point " + std::to_string(i) + " is zero or not finite");
+      for(std::size_t k = 0; k < 3; ++k) oriented_[3 * i + k] = c[k] / length;
+      ++i;
+    }
+  }
+
   Location locate(const std::array<double, 3>& q) const
   {
     double best = std::numeric_limits<double>::infinity();
@@ -366,6 +550,7 @@ private:
       });
     Location loc;
     loc.first = loc.second = representative_[nearest];
+    loc.nearest_distance = std::sqrt(best);
     const double* p = at(loc.first);
     double best_on_edge = std::numeric_limits<double>::infinity();
     for(std::size_t k = start_[loc.first]; k < start_[loc.first + 1]; ++k) {
@@ -469,6 +654,8 @@ private:
   std::vector<double> length_;
   std::vector<double> longest_;                  // the longest edge at each point
   std::unique_ptr<internal::Point_kd_tree> tree_;
+  std::array<double, 6> box_{};  // the cloud's bounding box: minima, then maxima
+  double margin_ = 0;            // how far beyond the box f is followed: the largest support
   std::vector<double> oriented_; // 3 per point: the oriented normals (of representatives), empty if not oriented
 };
 
