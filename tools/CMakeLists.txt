@@ -2,8 +2,9 @@
 
 find_package(Threads REQUIRED)
 
-# Two translation units: the graphs, and the training-set commands (edit, clean, classify).
-add_executable(proximity_graph proximity_graph.cpp classification_commands.cpp)
+# Three translation units: the graphs, the training-set commands (edit, clean, classify) and the
+# point-cloud surface commands (evaluate, project, intersect, mesh).
+add_executable(proximity_graph proximity_graph.cpp classification_commands.cpp surface_commands.cpp)
 target_link_libraries(proximity_graph PRIVATE pg_with_tbb Threads::Threads)
 set_target_properties(proximity_graph PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -19,6 +19,7 @@
 // it), and a case to build_graph().
 
 #include "classification_commands.h"
+#include "surface_commands.h"
 #include "cli_error.h"
 #include "number_parsing.h"
 #include "output_writers.h"
@@ -372,6 +373,7 @@ inline void print_help(std::FILE* out)
        "  proximity_graph knn --k 5 --mutual points_5d.txt\n";
   std::fputs(h.c_str(), out);
   print_classification_help(out);
+  print_surface_help(out);
 }
 
 inline bool parse_format(std::string_view s, Format& f)
@@ -1135,6 +1137,7 @@ inline int main_impl(int argc, char** argv)
     return std::string_view(a) == "--help" || std::string_view(a) == "-h";
   });
   if(argc >= 2 && is_classification_command(argv[1]) && !wants_help) return run_classification_command(argc, argv);
+  if(argc >= 2 && is_surface_command(argv[1]) && !wants_help) return run_surface_command(argc, argv);
   Options o = parse_command_line(argc, argv);
   if(o.help) {
     print_help(stdout);

@@ -66,7 +66,11 @@ set(PROXIMITY_GRAPH_CLI_TEST_CASES
   clean_line
   classify_line
   training_sets_bundled
-  bad_training_sets)
+  bad_training_sets
+  surface_evaluate_project
+  surface_intersect
+  surface_mesh
+  bad_surface_input)
 
 foreach(case IN LISTS PROXIMITY_GRAPH_CLI_TEST_CASES)
   add_test(NAME cli.${case}

@@ -1162,6 +1162,98 @@ case_bad_training_sets() {
   expect_error "proximity_graph:" "missing.csv"
 }
 
+# A unit sphere of 800 points (a Fibonacci spiral), optionally with outward normals.
+make_sphere_cloud() {
+  awk -v normals="${1:-0}" 'BEGIN { n = 800; for(i = 0; i < n; ++i) { z = 1 - 2 * (i + 0.5) / n; r = sqrt(1 - z * z);
+    a = 2.399963229728653 * i; x = r * cos(a); y = r * sin(a);
+    if(normals) printf "%.12f %.12f %.12f %.12f %.12f %.12f\n", x, y, z, x, y, z; else printf "%.12f %.12f %.12f\n", x, y, z } }' >sphere.xyz
+}
+
+case_surface_evaluate_project() {
+  make_sphere_cloud
+  printf '0 0 0.9\n0 0 1.1\n0.5 0.5 0\n3 0 0\n' >queries.xyz
+  run evaluate sphere.xyz queries.xyz
+  expect_rc 0 || return
+  [ "$(wc -l <out)" -eq 4 ] || fail "expected one value per query" || return
+  # Oriented outwards: f > 0 inside, < 0 outside, about the signed distance near the sphere.
+  awk 'NR == 1 && !($1 > 0.05 && $1 < 0.15) { exit 1 } NR == 2 && !($1 < -0.05 && $1 > -0.15) { exit 1 }
+       NR == 3 && !($1 > 0.2) { exit 1 }' out || fail "f has the wrong sign or size" || return
+  run project sphere.xyz queries.xyz
+  expect_rc 0 || return
+  awk 'NR <= 3 { d = sqrt($1 * $1 + $2 * $2 + $3 * $3); if(d < 0.99 || d > 1.01) exit 1 }' out || fail "projection is not on the sphere" || return
+  run project --distance euclidean --kernel wendland --eta 4 --r 2 --no-boundary -o projected.xyz sphere.xyz queries.xyz
+  expect_rc 0 || return
+  [ ! -s out ] && [ "$(wc -l <projected.xyz)" -eq 4 ] || fail "-o did not receive the projections" || return
+  # A fixed bandwidth too small for the spacing leaves no points in the support far off: nan.
+  printf '0 0 2\n' >far.xyz
+  run project --bandwidth 0.001 sphere.xyz far.xyz
+  expect_rc 0 || return
+  expect_out 'nan nan nan\n'
+}
+
+case_surface_intersect() {
+  make_sphere_cloud 1
+  # Towards the centre from outside, outwards from the centre, and beside the sphere.
+  printf '0 0 3 0 0 -1\n0 0 0 1 0 0\n2 2 0 0 1 0\n' >rays.txt
+  run intersect sphere.xyz rays.txt
+  expect_rc 0 || return
+  awk 'NR == 1 && !($3 > 0.99 && $3 < 1.01) { exit 1 } NR == 2 && !($1 > 0.99 && $1 < 1.01) { exit 1 }
+       NR == 3 && $1 != "nan" { exit 1 }' out || fail "unexpected intersections" || return
+  printf '0 0 3 0 0 0\n' >zero_ray.txt
+  run intersect sphere.xyz zero_ray.txt
+  expect_error "zero_ray.txt:1:" "direction is zero"
+}
+
+case_surface_mesh() {
+  make_sphere_cloud
+  run mesh --no-boundary sphere.xyz -o sphere.off
+  expect_rc 0 || return
+  [ "$(head -n 1 sphere.off)" = "OFF" ] || fail "not an OFF file" || return
+  read -r nv nf _ < <(sed -n 2p sphere.off)
+  [ "$nv" -gt 100 ] && [ "$nf" -eq $((2 * nv - 4)) ] || fail "expected a closed genus-0 mesh, got $nv vertices and $nf faces" || return
+  awk -v nv="$nv" 'NR > 2 && NR <= 2 + nv { d = sqrt($1 * $1 + $2 * $2 + $3 * $3); if(d < 0.98 || d > 1.02) exit 1 }' sphere.off ||
+    fail "mesh vertices are off the sphere" || return
+  run mesh --facet-size 0.3 --facet-distance 0.05 sphere.xyz -o sphere.ply
+  expect_rc 0 || return
+  grep -q '^element face' sphere.ply || fail "not a PLY mesh"
+}
+
+case_bad_surface_input() {
+  make_sphere_cloud
+  printf '0 0 0\n' >query.xyz
+  printf '0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n' >four.xyz
+  run evaluate four.xyz query.xyz
+  expect_error "four.xyz:1:" "3 or 6" || return
+  printf '0 0 0 0 0 1\n1 0 0 0 0 0\n0 1 0 0 0 1\n0 0 1 0 0 1\n' >zero_normal.xyz
+  run evaluate zero_normal.xyz query.xyz
+  expect_error "zero_normal.xyz:2:" "normal is zero" || return
+  printf '0 0 0\nnan 1 0\n' >nan.xyz
+  run evaluate nan.xyz query.xyz
+  expect_error "nan.xyz:2:" || return
+  printf '0 0\n' >flat_query.xyz
+  run project sphere.xyz flat_query.xyz
+  expect_error "flat_query.xyz:1:" "3" || return
+  printf '0 0 0\n1 0 0\n' >two.xyz
+  run evaluate two.xyz query.xyz
+  expect_error "proximity_graph:" "points" || return
+  run evaluate --kernel box sphere.xyz query.xyz
+  expect_error "proximity_graph:" "--kernel" || return
+  run evaluate --eta -1 sphere.xyz query.xyz
+  expect_error "proximity_graph:" "--eta" || return
+  run evaluate --r 1.5 sphere.xyz query.xyz
+  expect_error "proximity_graph:" "--r" || return
+  run evaluate --distance manhattan sphere.xyz query.xyz
+  expect_error "proximity_graph:" "--distance" || return
+  run evaluate sphere.xyz
+  expect_error "proximity_graph:" "CLOUD and QUERIES" || return
+  run mesh sphere.xyz
+  expect_error "proximity_graph:" "-o" || return
+  run mesh sphere.xyz -o sphere.stl
+  expect_error "proximity_graph:" ".off or .ply" || return
+  run project sphere.xyz missing.xyz
+  expect_error "proximity_graph:" "missing.xyz"
+}
+
 # ---------------------------------------------------------------------------------------------
 
 ALL_CASES=$(declare -F | awk '{print $3}' | sed -n 's/^case_//p')

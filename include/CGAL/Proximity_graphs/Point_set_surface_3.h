@@ -62,8 +62,11 @@ struct Point_set_surface_options
   /// r of the r-sphere-of-influence graph; 1 makes the sampling density noisy on noisy scans
   /// (the nearest neighbour of a point can be very close), 3 is a robust default
   std::size_t r = 3;
-  /// the scale of the automatic bandwidth (\f$ \eta \f$ of the text; 1 is neutral)
-  double eta = 1;
+  /// the scale of the automatic bandwidth, \f$ \eta \f$: a cloud point at distance \f$ \eta\, r(x) \f$ gets
+  /// the weight \f$ \theta_\varepsilon \f$. With 1 the weights reach little further than the nearest
+  /// neighbours, too few for a stable plane on noisy or uneven samples (measured on a noisy sphere:
+  /// RMS error 4 times the noise, some projections fail); 3 is the default, larger values smooth more
+  double eta = 3;
   /// a fixed bandwidth h instead of the automatic one, if positive
   double bandwidth = 0;
   /// whether locations far from their average relative to the sampling density are outside the surface
@@ -269,7 +272,8 @@ public:
   abruptly between the Voronoi cells of cloud points far apart), the steps can jump back and forth;
   the zero between two such steps is then found by bisection and accepted if \f$ |f| \f$ is below a
   tenth of the sampling density there. Nothing when neither happens within `max_iterations` steps,
-  or when the point reached is outside a detected boundary.
+  or when the point reached is outside a detected boundary or has fewer than three cloud points
+  in its support (no plane is fitted there).
   */
   std::optional<Point_3> project(const Point_3& x, std::size_t max_iterations = 50, double tolerance = 1e-6) const
   {
@@ -277,7 +281,7 @@ public:
     std::optional<std::pair<Point_3, double>> previous; // the last location and its f
     for(std::size_t i = 0; i < max_iterations; ++i) {
       const Evaluation e = evaluate(y);
-      if(!e.inside) return std::nullopt;
+      if(!e.inside || e.support < 3) return std::nullopt; // fewer than three points fit no plane
       if(std::abs(e.raw_value) <= tolerance * e.sampling_radius) return y;
       if(previous && (previous->second < 0) != (e.raw_value < 0)) {
         if(const std::optional<Point_3> zero = zero_between(previous->first, previous->second, y, tolerance)) return zero;
@@ -504,7 +508,7 @@ private:
     }
     const Point_3 zero = CGAL::midpoint(lo, hi);
     const Evaluation e = evaluate(zero);
-    if(e.inside && std::abs(e.raw_value) <= 0.1 * e.sampling_radius) return zero;
+    if(e.inside && e.support >= 3 && std::abs(e.raw_value) <= 0.1 * e.sampling_radius) return zero;
     return std::nullopt;
   }
 

@@ -1,0 +1,320 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// The point-cloud surface commands of proximity_graph: evaluate, project, intersect and mesh. The
+// cloud is a point file (three numbers per line, or six: the point and an oriented normal) or the
+// vertices of a PLY/OFF file; the queries are point files (six numbers per line for rays). One
+// output line per query line, in the order of the input.
+
+#include "surface_commands.h"
+
+#include "cli_error.h"
+#include "number_parsing.h"
+#include "output_writers.h"
+#include "point_reader.h"
+#include "progress.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Proximity_graphs/Invalid_input.h>
+#include <CGAL/Proximity_graphs/Point_set_surface_3.h>
+#include <CGAL/Proximity_graphs/mesh_point_set_surface.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unistd.h>
+#include <utility>
+#include <vector>
+
+namespace PG = CGAL::Proximity_graphs;
+
+namespace pg_cli {
+namespace {
+
+const char* const program_name = "proximity_graph";
+
+typedef CGAL::Epick K;
+typedef K::Point_3 Point_3;
+typedef K::Vector_3 Vector_3;
+typedef PG::Point_set_surface_3<K> Surface;
+
+enum class Command { evaluate, project, intersect, mesh };
+
+struct Surface_command_options
+{
+  Command command = Command::evaluate;
+  PG::Point_set_surface_options surface;
+  PG::Surface_meshing_options meshing;
+  std::vector<std::string> inputs;
+  std::string output;
+  bool quiet = false;
+};
+
+const std::pair<const char*, Command> command_names[] = {
+  {"evaluate", Command::evaluate}, {"project", Command::project}, {"intersect", Command::intersect}, {"mesh", Command::mesh}};
+
+std::string command_name(Command c)
+{
+  for(const auto& [name, command] : command_names)
+    if(command == c) return name;
+  return "";
+}
+
+double parse_number(const std::string& option, const std::string& text, bool zero_allowed)
+{
+  double v = 0;
+  const Parse_status st = parse_double(text, v);
+  if(st != Parse_status::ok || !std::isfinite(v) || v < 0 || (v == 0 && !zero_allowed))
+    throw Cli_error(option + " must be a " + (zero_allowed ? "non-negative" : "positive") + " number, got " +
+                    internal::quoted_token(text));
+  return v;
+}
+
+Surface_command_options parse_arguments(int argc, char** argv)
+{
+  Surface_command_options o;
+  for(const auto& [name, command] : command_names)
+    if(std::string_view(argv[1]) == name) o.command = command;
+  const std::string cmd = command_name(o.command);
+  bool options_done = false;
+  for(int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(options_done || a == "-" || a.empty() || a[0] != '-') {
+      o.inputs.push_back(a);
+      continue;
+    }
+    if(a == "--") {
+      options_done = true;
+      continue;
+    }
+    const auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Cli_error(a + " needs a value");
+      return argv[++i];
+    };
+    if(a == "--distance") {
+      const std::string v = value();
+      if(v == "euclidean") o.surface.distance = PG::Surface_distance::euclidean;
+      else if(v == "geodesic") o.surface.distance = PG::Surface_distance::geodesic;
+      else throw Cli_error("--distance must be euclidean or geodesic, got " + internal::quoted_token(v));
+    } else if(a == "--kernel") {
+      const std::string v = value();
+      if(v == "gaussian") o.surface.kernel = PG::Surface_kernel::gaussian;
+      else if(v == "cubic") o.surface.kernel = PG::Surface_kernel::cubic;
+      else if(v == "tricube") o.surface.kernel = PG::Surface_kernel::tricube;
+      else if(v == "wendland") o.surface.kernel = PG::Surface_kernel::wendland;
+      else throw Cli_error("--kernel must be gaussian, cubic, tricube or wendland, got " + internal::quoted_token(v));
+    } else if(a == "--r") {
+      const std::string v = value();
+      const double r = parse_number("--r", v, false);
+      if(r != std::floor(r) || r > 1e6) throw Cli_error("--r must be an integer >= 1, got " + internal::quoted_token(v));
+      o.surface.r = std::size_t(r);
+    } else if(a == "--eta") o.surface.eta = parse_number("--eta", value(), false);
+    else if(a == "--bandwidth") o.surface.bandwidth = parse_number("--bandwidth", value(), false);
+    else if(a == "--no-boundary") o.surface.detect_boundary = false;
+    else if(a == "--facet-size" && o.command == Command::mesh) o.meshing.facet_size = parse_number(a, value(), false);
+    else if(a == "--facet-distance" && o.command == Command::mesh) o.meshing.facet_distance = parse_number(a, value(), false);
+    else if(a == "-o" || a == "--output") o.output = value();
+    else if(a == "--quiet" || a == "-q") o.quiet = true;
+    else throw Cli_error("unknown option " + internal::quoted_token(a) + " for " + cmd + " (see --help)");
+  }
+  const std::size_t wanted = o.command == Command::mesh ? 1 : 2;
+  if(o.inputs.size() != wanted)
+    throw Cli_error(cmd + " takes " + (wanted == 1 ? "one input, CLOUD" : "two inputs, CLOUD and " +
+                                                        std::string(o.command == Command::intersect ? "RAYS" : "QUERIES")) +
+                    "; got " + std::to_string(o.inputs.size()));
+  if(o.command == Command::mesh && o.output.empty()) throw Cli_error("mesh needs -o OUT.off or -o OUT.ply");
+  if(o.command == Command::mesh && !has_extension(o.output, ".off") && !has_extension(o.output, ".ply"))
+    throw Cli_error("mesh writes .off or .ply files, not " + internal::quoted_token(o.output));
+  return o;
+}
+
+// A point file with `allowed` numbers per line (3, or 3 and 6), or the vertices of a PLY/OFF file.
+Raw_points<double> read_points(const std::string& path, const std::vector<int>& allowed, const std::string& what,
+                               Progress& progress)
+{
+  const std::string name = display_name(path);
+  if(is_mesh_file(path)) {
+    if(allowed.front() != 3) throw Cli_error(name, 0, what + " must be a text file with six numbers per line");
+    return read_mesh_points(path);
+  }
+  Dimension_range dims;
+  dims.min = allowed.front();
+  dims.max = allowed.back();
+  dims.graph = what;
+  Input_text text(path, &progress);
+  Raw_points<double> raw = parse_point_text<double>(
+    text.view(), name, dims, [](std::string_view t, double& v) { return parse_double(t, v); },
+    [](std::string_view, Parse_status) { return std::string(); }, &progress);
+  bool ok = false;
+  for(int d : allowed) ok = ok || raw.dimension == d;
+  if(!ok) {
+    std::string counts = std::to_string(allowed.front());
+    if(allowed.size() > 1) counts += " or " + std::to_string(allowed.back());
+    throw Cli_error(name, raw.line_of(0), std::to_string(raw.dimension) + " numbers per line, but " + what + " needs " +
+                                           counts + " (x y z" + (allowed.size() > 1 ? ", optionally followed by a normal)" : ")"));
+  }
+  return raw;
+}
+
+std::unique_ptr<Surface> make_surface(const Surface_command_options& o, Progress& progress)
+{
+  progress.phase(("reading " + display_name(o.inputs[0])).c_str());
+  const Raw_points<double> cloud = read_points(o.inputs[0], {3, 6}, "the cloud", progress);
+  const std::size_t d = std::size_t(cloud.dimension);
+  std::vector<std::pair<Point_3, Vector_3>> points;
+  for(std::size_t i = 0; i < cloud.size(); ++i) {
+    const double* c = cloud.coordinates.data() + d * i;
+    points.push_back({Point_3(c[0], c[1], c[2]), d == 6 ? Vector_3(c[3], c[4], c[5]) : Vector_3(0, 0, 0)});
+    if(d == 6 && c[3] == 0 && c[4] == 0 && c[5] == 0)
+      throw Cli_error(display_name(o.inputs[0]), cloud.line_of(i), "the normal is zero");
+  }
+  progress.phase("building the surface");
+  const CGAL::First_of_pair_property_map<std::pair<Point_3, Vector_3>> point_map;
+  const CGAL::Second_of_pair_property_map<std::pair<Point_3, Vector_3>> normal_map;
+  if(d == 6)
+    return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map).normal_map(normal_map));
+  return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map));
+}
+
+// Writes the text made by `write(Writer&)` to -o FILE (replaced only when complete) or standard output.
+template <class Write>
+void write_output(const std::string& output, const Write& write)
+{
+  std::unique_ptr<Output_file> file;
+  if(!output.empty() && output != "-") file.reset(new Output_file(output));
+  Writer w(file ? file->fd() : STDOUT_FILENO, file ? file->name() : std::string("standard output"));
+  write(w);
+  w.flush();
+  if(file) file->commit();
+}
+
+void write_point(Writer& w, const std::optional<Point_3>& p)
+{
+  if(!p) {
+    w << "nan nan nan\n";
+    return;
+  }
+  w << p->x() << ' ' << p->y() << ' ' << p->z() << '\n';
+}
+
+int run_queries(const Surface_command_options& o, const Surface& surface, Progress& progress)
+{
+  const bool rays = o.command == Command::intersect;
+  progress.phase(("reading " + display_name(o.inputs[1])).c_str());
+  const Raw_points<double> queries = read_points(o.inputs[1], {rays ? 6 : 3}, rays ? "a ray" : "a query", progress);
+  const std::size_t d = std::size_t(queries.dimension), n = queries.size();
+  progress.phase((command_name(o.command) + " " + std::to_string(n) + (rays ? " rays" : " queries")).c_str());
+  std::size_t failed = 0;
+  write_output(o.output, [&](Writer& w) {
+    for(std::size_t i = 0; i < n; ++i) {
+      const double* c = queries.coordinates.data() + d * i;
+      const Point_3 x(c[0], c[1], c[2]);
+      if(o.command == Command::evaluate) {
+        w << surface(x) << '\n';
+      } else if(o.command == Command::project) {
+        const std::optional<Point_3> p = surface.project(x);
+        failed += !p;
+        write_point(w, p);
+      } else {
+        if(c[3] == 0 && c[4] == 0 && c[5] == 0)
+          throw Cli_error(display_name(o.inputs[1]), queries.line_of(i), "the ray's direction is zero");
+        const std::optional<Point_3> p = surface.intersect(K::Ray_3(x, Vector_3(c[3], c[4], c[5])));
+        failed += !p;
+        write_point(w, p);
+      }
+      if(i % 1024 == 0) progress.fraction(double(i) / double(n));
+    }
+  });
+  std::string summary = std::to_string(surface.size()) + " cloud points, " + std::to_string(n) + (rays ? " rays" : " queries");
+  if(o.command != Command::evaluate)
+    summary += ", " + std::to_string(failed) + (rays ? " without a hit" : " not projected");
+  progress.finish(summary);
+  return 0;
+}
+
+int run_mesh(const Surface_command_options& o, const Surface& surface, Progress& progress)
+{
+  progress.phase("meshing the zero set");
+  CGAL::Surface_mesh<Point_3> mesh;
+  PG::mesh_point_set_surface(surface, mesh, o.meshing);
+  if(num_faces(mesh) == 0) throw Cli_error("the mesher found no surface in the cloud's bounding sphere");
+  progress.phase("writing");
+  const bool ply = has_extension(o.output, ".ply");
+  write_output(o.output, [&](Writer& w) {
+    // Vertex indices of the mesh are contiguous: it was just built, nothing removed.
+    if(ply)
+      w << "ply\nformat ascii 1.0\nelement vertex " << std::size_t(num_vertices(mesh))
+        << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << std::size_t(num_faces(mesh))
+        << "\nproperty list uchar int vertex_indices\nend_header\n";
+    else
+      w << "OFF\n" << std::size_t(num_vertices(mesh)) << ' ' << std::size_t(num_faces(mesh)) << " 0\n";
+    for(auto v : vertices(mesh)) w << mesh.point(v).x() << ' ' << mesh.point(v).y() << ' ' << mesh.point(v).z() << '\n';
+    for(auto f : faces(mesh)) {
+      w << "3";
+      for(auto v : vertices_around_face(halfedge(f, mesh), mesh)) w << ' ' << std::size_t(v);
+      w << '\n';
+    }
+  });
+  progress.finish(std::to_string(surface.size()) + " cloud points, mesh of " + std::to_string(num_vertices(mesh)) +
+                  " vertices and " + std::to_string(num_faces(mesh)) + " triangles" +
+                  (CGAL::is_closed(mesh) ? ", closed" : ", with borders"));
+  return 0;
+}
+
+} // namespace
+
+bool is_surface_command(std::string_view name)
+{
+  for(const auto& entry : command_names)
+    if(name == entry.first) return true;
+  return false;
+}
+
+int run_surface_command(int argc, char** argv)
+{
+  const Surface_command_options o = parse_arguments(argc, argv);
+  Progress progress(program_name, !o.quiet);
+  const std::unique_ptr<Surface> surface = make_surface(o, progress);
+  return o.command == Command::mesh ? run_mesh(o, *surface, progress) : run_queries(o, *surface, progress);
+}
+
+void print_surface_help(std::FILE* out)
+{
+  std::fputs("\n"
+             "Point-cloud surface commands (CLOUD: x y z per line, or x y z nx ny nz with\n"
+             "oriented normals, or a PLY/OFF file's vertices; the surface is the zero set of\n"
+             "f(x) = n(x).(a(x) - x), weights over the cloud's r-sphere-of-influence graph):\n"
+             "  evaluate CLOUD QUERIES    prints f at each query point (x y z per line)\n"
+             "  project CLOUD QUERIES     prints each query projected onto the surface, 'x y z',\n"
+             "                            or 'nan nan nan' where that fails or falls outside a\n"
+             "                            detected boundary\n"
+             "  intersect CLOUD RAYS      prints the first crossing of each ray (ox oy oz dx dy\n"
+             "                            dz per line) with the surface, or 'nan nan nan'\n"
+             "  mesh CLOUD -o OUT.off|OUT.ply\n"
+             "                            meshes the zero set (needs a closed cloud)\n"
+             "      --facet-size S, --facet-distance D\n"
+             "                            mesh: largest facet radius and surface distance\n"
+             "                            (default: 2 and 1/2 times the median spacing)\n"
+             "  --distance euclidean|geodesic\n"
+             "                            how the weights measure distance (geodesic: along\n"
+             "                            the graph, hop-weighted; the default)\n"
+             "  --kernel gaussian|cubic|tricube|wendland\n"
+             "                            the weight function (gaussian)\n"
+             "  --r K                     r of the r-sphere-of-influence graph (3)\n"
+             "  --eta E                   scale of the automatic bandwidth (3)\n"
+             "  --bandwidth H             a fixed bandwidth instead of the automatic one\n"
+             "  --no-boundary             no boundary detection (closed clouds)\n"
+             "  -o, --output FILE         write to FILE instead of standard output\n",
+             out);
+}
+
+} // namespace pg_cli

@@ -1,0 +1,28 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef PROXIMITY_GRAPH_TOOLS_SURFACE_COMMANDS_H
+#define PROXIMITY_GRAPH_TOOLS_SURFACE_COMMANDS_H
+
+#include <cstdio>
+#include <string_view>
+
+namespace pg_cli {
+
+// Whether `name` is one of the point-cloud surface commands: evaluate, project, intersect, mesh.
+bool is_surface_command(std::string_view name);
+
+// Runs `proximity_graph evaluate|project|intersect|mesh ...` (argv[1] is the command); returns the
+// exit status. Errors are thrown as Cli_error (or Invalid_input from the library).
+int run_surface_command(int argc, char** argv);
+
+// Appends the usage of the surface commands to the program's help.
+void print_surface_help(std::FILE* out);
+
+} // namespace pg_cli
+
+#endif // PROXIMITY_GRAPH_TOOLS_SURFACE_COMMANDS_H
