@@ -29,3 +29,25 @@ target_compile_definitions(evaluate_editing PRIVATE PG_DATA_DIR="${PROJECT_SOURC
 # The closed-form smallest eigenpair of 3x3 covariance matrices against Eigen's solvers.
 add_executable(benchmark_eigen_solver benchmark_eigen_solver.cpp)
 target_link_libraries(benchmark_eigen_solver PRIVATE Proximity_graphs)
+
+# The point-cloud surface: evaluation and projection rates as the cloud grows (a noisy torus).
+add_executable(benchmark_surface benchmark_surface.cpp)
+target_link_libraries(benchmark_surface PRIVATE Proximity_graphs)
+
+# The point-cloud surface on scans: projection accuracy on the noisy Stanford bunny against its mesh
+# (data/scans/fetched, see scripts/fetch_scan_data.sh) and residuals on the bundled kitten.
+add_executable(evaluate_surface_scans evaluate_surface_scans.cpp)
+target_link_libraries(evaluate_surface_scans PRIVATE Proximity_graphs)
+target_compile_definitions(evaluate_surface_scans PRIVATE PG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# Its optional baseline: PCL's moving least squares. VTK, an optional dependency of PCL's surface
+# module, is kept out: it is not needed here, and Debian's VTK configuration fails without MPI.
+set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
+find_package(PCL QUIET COMPONENTS common search surface)
+unset(CMAKE_DISABLE_FIND_PACKAGE_VTK)
+if(PCL_FOUND)
+  target_include_directories(evaluate_surface_scans SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(evaluate_surface_scans PRIVATE ${PCL_LIBRARIES})
+  target_compile_definitions(evaluate_surface_scans PRIVATE PG_HAVE_PCL)
+else()
+  message(STATUS "PCL not found: evaluate_surface_scans runs without its PCL moving least squares baseline")
+endif()
