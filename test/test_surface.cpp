@@ -4,7 +4,9 @@
 // scales, and special cases. The weight functions: shape, support and closed forms. The surface:
 // projection onto a noisy sphere, two sheets closer than the bandwidth (geodesic against
 // Euclidean weights), a plane with a hole (boundary detection), a fixed bandwidth, errors, and the
-// orientation of the normals on two separate spheres.
+// orientation of the normals on two separate spheres. Against analytic surfaces: projections onto a
+// noisy torus, the cavity of a folded sheet (geodesic against Euclidean weights), a plane whose
+// density changes 10 times (automatic against fixed bandwidth) and the radius of a detected rim.
 
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
@@ -242,4 +244,296 @@ TEST_CASE("surface: oriented normals give f one sign on each side", "[surface]")
   o.orient_normals = false;
   const PG::Point_set_surface_3<> unoriented(cloud, o);
   CHECK(std::abs(unoriented(Point_3(1.03, 0, 0))) > 0);
+}
+
+namespace {
+
+const double pi = 3.141592653589793;
+
+double square(double x) { return x * x; }
+
+// The distance from p to the torus of axis z with major radius R and tube radius r (negative inside the tube).
+double torus_distance(const Point_3& p, double R, double r)
+{
+  return std::sqrt(square(std::sqrt(p.x() * p.x() + p.y() * p.y()) - R) + p.z() * p.z()) - r;
+}
+
+// A point uniform over the area of that torus, moved by `offset` along the tube's normal. The area
+// element is proportional to R + r cos(v) for the angle v around the tube, hence the rejection.
+Point_3 torus_point(double R, double r, double offset, std::mt19937_64& g)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  while(true) {
+    const double a = 2 * pi * u(g), v = 2 * pi * u(g);
+    if(u(g) * (R + r) > R + r * std::cos(v)) continue;
+    const double t = r + offset, rho = R + t * std::cos(v);
+    return Point_3(rho * std::cos(a), rho * std::sin(a), t * std::sin(v));
+  }
+}
+
+// A sheet folded into a "C" around a thin cavity: the walls z = 0 and z = gap over the unit
+// square, joined along x = 1 by a half cylinder of diameter gap; uniform over the area.
+std::vector<Point_3> folded_sheet(std::size_t n, double gap, std::mt19937_64& g)
+{
+  std::uniform_real_distribution<double> u(0, 1);
+  const double radius = gap / 2, total = 2 + pi * radius; // lengths of the walls and of the fold
+  std::vector<Point_3> p;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double t = total * u(g), y = u(g);
+    if(t < 1)
+      p.emplace_back(t, y, 0.0);
+    else if(t < 2)
+      p.emplace_back(t - 1, y, gap);
+    else {
+      const double a = (t - 2) / radius;
+      p.emplace_back(1 + radius * std::sin(a), y, radius - radius * std::cos(a));
+    }
+  }
+  return p;
+}
+
+} // namespace
+
+TEST_CASE("surface: projections onto a noisy torus", "[surface]")
+{
+  const double R = 2, r = 0.5, sigma = 0.02;
+  const std::size_t n = 8000; // mean spacing sqrt(4 pi^2 R r / n) = 0.07
+  std::mt19937_64 g(21);
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<Point_3> cloud;
+  double cloud_squares = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double offset = sigma * normal(g);
+    cloud.push_back(torus_point(R, r, offset, g));
+    cloud_squares += square(torus_distance(cloud.back(), R, r));
+  }
+  const double cloud_rms = std::sqrt(cloud_squares / double(n)); // the noise as sampled, about sigma
+  std::uniform_real_distribution<double> offset(-0.05, 0.05);
+  // The fit averages the noise of its support (about 30 points Euclidean, 15 geodesic) and adds
+  // the bias of fitting the tube (about 0.003 without noise): the projections must be clearly
+  // closer to the torus than the samples are (0.48 and 0.58 of the noise measured, spacing / 6).
+  const struct { PG::Surface_distance distance; double eta, bound; } cases[] = {
+    {PG::Surface_distance::euclidean, 4, 0.6}, {PG::Surface_distance::geodesic, 6, 0.7}};
+  for(const auto& c : cases) {
+    PG::Point_set_surface_options o;
+    o.distance = c.distance;
+    o.eta = c.eta;
+    const PG::Point_set_surface_3<> surface(cloud, o);
+    std::size_t projected = 0;
+    double squares = 0;
+    for(int i = 0; i < 500; ++i) {
+      const double d = offset(g);
+      const std::optional<Point_3> p = surface.project(torus_point(R, r, d, g));
+      if(!p) continue;
+      ++projected;
+      squares += square(torus_distance(*p, R, r));
+    }
+    const double rms = std::sqrt(squares / double(projected));
+    INFO("eta " << c.eta << ": " << projected << " projected, rms " << rms << ", noise " << cloud_rms);
+    CHECK(projected >= 490);
+    CHECK(rms < c.bound * cloud_rms);
+  }
+}
+
+TEST_CASE("surface: geodesic weights leave the cavity of a folded sheet empty", "[surface]")
+{
+  const double gap = 0.08;
+  std::mt19937_64 g(22);
+  const std::vector<Point_3> cloud = folded_sheet(8000, gap, g); // spacing about 0.016
+  std::uniform_real_distribution<double> u(0, 1);
+  // Far from the fold, whose geodesic path between the walls is longer than the support.
+  std::vector<Point_3> columns, middle;
+  for(int i = 0; i < 400; ++i) {
+    columns.emplace_back(0.1 + 0.6 * u(g), 0.1 + 0.8 * u(g), 0.0);
+    middle.emplace_back(0.1 + 0.6 * u(g), 0.1 + 0.8 * u(g), gap * (0.3 + 0.4 * u(g)));
+  }
+  struct Defects { std::size_t sign_changes = 0, near_zero = 0, on_wall = 0, between = 0; double smallest = 1e300; };
+  Defects found[2];
+  for(int k = 0; k < 2; ++k) {
+    PG::Point_set_surface_options o;
+    o.distance = k == 0 ? PG::Surface_distance::euclidean : PG::Surface_distance::geodesic;
+    o.eta = 6;
+    const PG::Point_set_surface_3<> surface(cloud, o);
+    Defects& d = found[k];
+    for(const Point_3& c : columns) {
+      // The support reaches both walls from the middle: only the distance tells them apart.
+      const PG::Point_set_surface_3<>::Evaluation centre = surface.evaluate(Point_3(c.x(), c.y(), gap / 2));
+      REQUIRE(PG::Surface_weight(o.kernel, o.theta_epsilon).support(centre.bandwidth) > gap / 2);
+      // A vertical segment across the inner 60% of the cavity.
+      bool changed = false;
+      double previous = 0;
+      for(int j = 0; j <= 40; ++j) {
+        const double f = surface(Point_3(c.x(), c.y(), gap * (0.2 + 0.6 * j / 40.0)));
+        changed = changed || (j > 0 && (f > 0) != (previous > 0));
+        d.smallest = std::min(d.smallest, std::abs(f));
+        previous = f;
+      }
+      d.sign_changes += changed ? 1 : 0;
+    }
+    for(const Point_3& m : middle) {
+      d.near_zero += std::abs(surface(m)) < 0.1 * gap ? 1 : 0;
+      const std::optional<Point_3> p = surface.project(m);
+      if(!p) continue;
+      const double to_wall = std::min(std::abs(p->z()), std::abs(p->z() - gap));
+      d.on_wall += to_wall < 1e-4 ? 1 : 0;
+      d.between += to_wall > 0.25 * gap ? 1 : 0;
+    }
+    if(k == 1) { // the normals turn around the fold: they point out of the cavity on both walls
+      std::size_t outward = 0;
+      for(const Point_3& c : columns)
+        outward += surface(Point_3(c.x(), c.y(), -0.25 * gap)) < 0 && surface(Point_3(c.x(), c.y(), 1.25 * gap)) < 0 &&
+                       surface(Point_3(c.x(), c.y(), 0.5 * gap)) > 0 ? 1 : 0;
+      CHECK(outward == columns.size());
+    }
+  }
+  INFO("Euclidean: " << found[0].sign_changes << " columns with sign changes, " << found[0].near_zero << " near 0, "
+                     << found[0].on_wall << " on a wall, " << found[0].between << " between");
+  INFO("geodesic: " << found[1].sign_changes << " columns with sign changes, min |f| " << found[1].smallest << ", "
+                    << found[1].on_wall << " on a wall, " << found[1].between << " between");
+  // Euclidean weights average both walls: a false surface runs through the cavity.
+  CHECK(found[0].sign_changes >= 300);
+  CHECK(found[0].near_zero >= 150);
+  CHECK(found[0].between >= 20);
+  CHECK(found[0].on_wall < 300);
+  // Geodesic weights: f keeps its sign and stays at least the distance to the nearer wall, about.
+  CHECK(found[1].sign_changes == 0);
+  CHECK(found[1].smallest > 0.15 * gap);
+  CHECK(found[1].on_wall >= 388);
+  CHECK(found[1].between == 0);
+}
+
+TEST_CASE("surface: the automatic bandwidth follows a 10x change of density", "[surface]")
+{
+  const double sigma = 0.001;
+  std::mt19937_64 g(23);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<Point_3> cloud; // a noisy plane, 10 times denser for x < 0 (spacings 0.014 and 0.045)
+  for(int i = 0; i < 5500; ++i) {
+    const double x = i < 5000 ? -u(g) : u(g), y = u(g);
+    cloud.emplace_back(x, y, sigma * normal(g));
+  }
+  std::vector<Point_3> queries[2]; // within 0.02 of the plane, dense and sparse halves
+  for(int side = 0; side < 2; ++side)
+    for(int i = 0; i < 300; ++i) {
+      const double x = (side == 0 ? -1 : 1) * (0.1 + 0.8 * u(g)), y = 0.1 + 0.8 * u(g);
+      queries[side].emplace_back(x, y, 0.02 * (2 * u(g) - 1));
+    }
+  struct Result { std::size_t inside = 0, projected = 0, underdetermined = 0; double rms = 0, bandwidth = 0; };
+  const auto measure = [&](const PG::Point_set_surface_3<>& surface, int side) {
+    Result r;
+    for(const Point_3& q : queries[side]) {
+      const PG::Point_set_surface_3<>::Evaluation e = surface.evaluate(q);
+      r.inside += e.inside ? 1 : 0;
+      r.underdetermined += e.support < 3 ? 1 : 0; // fewer than 3 points define no plane
+      r.bandwidth += e.bandwidth / double(queries[side].size());
+      if(const std::optional<Point_3> p = surface.project(q)) {
+        ++r.projected;
+        r.rms += square(p->z());
+      }
+    }
+    r.rms = std::sqrt(r.rms / double(r.projected));
+    return r;
+  };
+  PG::Point_set_surface_options o;
+  o.distance = PG::Surface_distance::euclidean;
+  o.eta = 4;
+  const PG::Point_set_surface_3<> automatic(cloud, o);
+  const Result dense = measure(automatic, 0), sparse = measure(automatic, 1);
+  // The fixed bandwidth that the automatic one chooses on the dense half.
+  o.bandwidth = dense.bandwidth;
+  const PG::Point_set_surface_3<> fixed(cloud, o);
+  const Result fixed_dense = measure(fixed, 0), fixed_sparse = measure(fixed, 1);
+  INFO("automatic: h " << dense.bandwidth << " / " << sparse.bandwidth << ", rms " << dense.rms << " / " << sparse.rms
+                       << ", projected " << dense.projected << " / " << sparse.projected);
+  INFO("fixed: rms " << fixed_dense.rms << " / " << fixed_sparse.rms << ", underdetermined "
+                     << fixed_dense.underdetermined << " / " << fixed_sparse.underdetermined);
+  // The bandwidth scales with the spacing (sqrt(10) = 3.2 times larger on the sparse half) ...
+  CHECK(sparse.bandwidth / dense.bandwidth > 2.5);
+  CHECK(sparse.bandwidth / dense.bandwidth < 4);
+  // ... so that both halves are fitted as well and have no holes.
+  for(const Result& r : {dense, sparse}) {
+    CHECK(r.inside == 300);
+    CHECK(r.underdetermined == 0);
+    CHECK(r.projected >= 297);
+    CHECK(r.rms < 0.7 * sigma); // 0.50 and 0.44 sigma measured
+  }
+  // A bandwidth fixed for the dense half fits it as well, but much of the sparse half has too few
+  // points in the support to define a plane, and its projections are worse than the noise itself.
+  CHECK(fixed_dense.underdetermined == 0);
+  CHECK(fixed_dense.rms < 0.7 * sigma);
+  CHECK(fixed_sparse.underdetermined >= 120); // 171 of 300 measured
+  CHECK(fixed_sparse.rms > sigma);            // 2.3 sigma measured
+  CHECK(fixed_sparse.rms > 3 * sparse.rms);
+}
+
+TEST_CASE("surface: the rim detected around a circular hole", "[surface]")
+{
+  const double hole = 0.4;
+  const std::size_t n = 4000;
+  std::mt19937_64 g(13);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point_3> plane; // [-1, 1]^2 without the disc of radius 0.4
+  while(plane.size() < n) {
+    const double x = u(g), y = u(g);
+    if(x * x + y * y >= hole * hole) plane.emplace_back(x, y, 0.0);
+  }
+  const double spacing = std::sqrt((4 - pi * hole * hole) / double(n)); // 0.03
+  const struct { PG::Surface_distance distance; double eta; } cases[] = {{PG::Surface_distance::euclidean, 2},
+                                                                         {PG::Surface_distance::geodesic, 3}};
+  for(const auto& c : cases) {
+    PG::Point_set_surface_options o;
+    o.distance = c.distance;
+    o.eta = c.eta;
+    const PG::Point_set_surface_3<> surface(plane, o);
+    // Along rays from the centre in the plane: the first location flagged inside is the detected
+    // rim. Beyond 3 spacings past the true rim, locations flagged outside are false holes: in the
+    // plane of a noise-free cloud |f| = 0 and the flag rests on the distance to the average alone,
+    // which exceeds 2 r(x) at a few gaps of the random sampling; they must stay rare.
+    const int rays = 64;
+    double worst = 0, mean = 0;
+    std::size_t holes = 0, interior = 0, projected_in_hole = 0, unprojected_on_plane = 0;
+    for(int k = 0; k < rays; ++k) {
+      const double a = 2 * pi * (k + 0.5) / rays, dx = std::cos(a), dy = std::sin(a);
+      double first = -1;
+      for(int j = 0; j <= 450; ++j) {
+        const double t = 0.002 * j;
+        const bool inside = surface.evaluate(Point_3(t * dx, t * dy, 0)).inside;
+        if(inside && first < 0) first = t;
+        if(t > hole + 3 * spacing) {
+          ++interior;
+          holes += inside ? 0 : 1;
+        }
+      }
+      worst = std::max(worst, std::abs(first - hole));
+      mean += first / rays;
+      // Projections from just above the plane fail over the hole and succeed over the cloud.
+      const double inner = hole - 3 * spacing, outer = hole + 3 * spacing;
+      projected_in_hole += surface.project(Point_3(inner * dx, inner * dy, 0.01)) ? 1 : 0;
+      unprojected_on_plane += surface.project(Point_3(outer * dx, outer * dy, 0.01)) ? 0 : 1;
+    }
+    INFO("eta " << c.eta << ": detected rim radius mean " << mean << ", worst error " << worst / spacing
+                << " spacings (spacing " << spacing << "), false holes " << holes << " of " << interior);
+    CHECK(worst < 2.5 * spacing); // 1.9 (Euclidean) and 1.6 (geodesic) measured
+    CHECK(std::abs(mean - hole) < 1.5 * spacing); // 1.1 and 1.0 measured, the rim flagged slightly inside the hole
+    CHECK(holes * 200 < interior); // below 0.5%: 35 and 32 of 13120 measured
+    CHECK(projected_in_hole == 0);
+    CHECK(unprojected_on_plane == 0);
+  }
+  // The outer rim: the square's side x = 1, crossed along lines at several heights y.
+  PG::Point_set_surface_options o;
+  o.eta = 3;
+  const PG::Point_set_surface_3<> surface(plane, o);
+  double worst = 0;
+  for(int k = 0; k < 16; ++k) {
+    const double y = -0.9 + 1.8 * k / 15.0;
+    double last = -1;
+    for(int j = 0; j <= 200; ++j) {
+      const double x = 0.8 + 0.002 * j; // to 1.2
+      if(surface.evaluate(Point_3(x, y, 0)).inside) last = x;
+    }
+    worst = std::max(worst, std::abs(last - 1));
+  }
+  INFO("outer rim: worst error " << worst / spacing << " spacings");
+  CHECK(worst < 3 * spacing); // 2.2 measured
 }

@@ -1,6 +1,7 @@
 // The point-cloud surface as a geometric object: rays against a noisy sphere and a plane with a
 // hole, the zero set meshed by the 3D mesh generator (closed, outward, near the true sphere, of the
-// right volume), normals given by a normal map (a bundled scan with its own normals), and a graph
+// right volume), normals given by a normal map (a bundled scan with its own normals), normals
+// propagated over a cloud with holes (the vertices of a bundled mesh with holes), and a graph
 // built beforehand. Errors of these entry points.
 
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
@@ -8,7 +9,9 @@
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/property_map.h>
@@ -199,4 +202,33 @@ TEST_CASE("surface: on a graph built beforehand, pruned or not", "[surface]")
   CHECK(on_pruned.project(Point_3(0, 0, 1.01)));
   const std::vector<Point_3> fewer(cloud.begin(), cloud.begin() + 1000);
   CHECK_THROWS_AS(PG::Point_set_surface_3<>(fewer, graph, o), PG::Invalid_input);
+}
+
+TEST_CASE("surface: normals propagated over a cloud with holes agree with its mesh", "[surface][normals]")
+{
+  // The vertices of a bundled elephant mesh with several holes: the propagation must reach every
+  // component without crossing the holes inconsistently, and end; the mesh's vertex normals are
+  // the reference orientation.
+  CGAL::Surface_mesh<Point_3> elephant;
+  REQUIRE(CGAL::IO::read_OFF(std::string(PG_TEST_DATA_DIR) + "/scans/elephant-with-holes.off", elephant));
+  REQUIRE(num_vertices(elephant) == 2798);
+  REQUIRE_FALSE(CGAL::is_closed(elephant));
+  auto normals = elephant.add_property_map<CGAL::Surface_mesh<Point_3>::Vertex_index, Vector_3>("v:n").first;
+  CGAL::Polygon_mesh_processing::compute_vertex_normals(elephant, normals);
+  std::vector<Point_3> cloud;
+  for(auto v : vertices(elephant)) cloud.push_back(elephant.point(v));
+  const PG::Point_set_surface_3<> surface(cloud);
+  std::size_t agree = 0, opposed = 0;
+  for(auto v : vertices(elephant)) {
+    const double c = surface.evaluate(elephant.point(v)).normal * normals[v];
+    agree += c > 0.5;
+    opposed += c < -0.5;
+  }
+  INFO("agree " << agree << ", opposed " << opposed);
+  // Outwards, as the mesh's, nearly everywhere (Hoppe's cost alone: 821 agree, 1967 opposed).
+  CHECK(agree >= std::size_t(0.98 * 2798));
+  // Points on the surface project onto it.
+  std::size_t projected = 0;
+  for(std::size_t i = 0; i < cloud.size(); i += 7) projected += bool(surface.project(cloud[i]));
+  CHECK(projected >= std::size_t(0.97 * double((cloud.size() + 6) / 7)));
 }

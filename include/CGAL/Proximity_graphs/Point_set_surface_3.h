@@ -98,7 +98,8 @@ away from x also where the sampling is merely uneven, so on a closed cloud the t
 
 With `orient_normals` (the default) the sign of \f$ n(x) \f$ follows normals oriented consistently over the
 cloud: the normal of each point (the unoriented \f$ n \f$ at the point) is propagated along a minimum
-spanning tree of the r-SIG with edge costs \f$ 1 - |n_i \cdot n_j| \f$ (Hoppe's method), from the
+spanning tree of the r-SIG (Hoppe's method) with edge costs \f$ 1 - |n_i \cdot n_j| + |e \cdot n_i| + |e \cdot n_j| \f$
+(e the unit edge direction: edges across thin parts of the object are avoided), from the
 highest point of each connected component, whose normal is made to point upwards (+z); so f has
 one sign on each side of the surface, and on a closed cloud the normals point outwards. Clouds with
 holes or several pieces are handled component by component. The zero set and the projection do
@@ -241,13 +242,21 @@ public:
     const Symmetric_matrix_3 b{{m[0] - total * c[0] * c[0], m[1] - total * c[0] * c[1], m[2] - total * c[0] * c[2],
                                 m[3] - total * c[1] * c[1], m[4] - total * c[1] * c[2], m[5] - total * c[2] * c[2]}};
     Smallest_eigenpair_3 e = smallest_eigenpair(b);
-    if(!oriented_.empty()) { // the sign of the oriented normals at p1* and p2*, interpolated
-      double reference = 0;
-      for(int k = 0; k < 3; ++k)
-        reference += e.vector[std::size_t(k)] * ((1 - loc.along) * oriented_[3 * loc.first + std::size_t(k)] +
-                                                 loc.along * oriented_[3 * loc.second + std::size_t(k)]);
-      if(reference < 0)
+    if(!oriented_.empty()) { // the oriented normals at p1* and p2*, interpolated, give the sign
+      double reference[3], reference_length = 0, agreement = 0;
+      for(std::size_t k = 0; k < 3; ++k) {
+        reference[k] = (1 - loc.along) * oriented_[3 * loc.first + k] + loc.along * oriented_[3 * loc.second + k];
+        reference_length += reference[k] * reference[k];
+        agreement += e.vector[k] * reference[k];
+      }
+      reference_length = std::sqrt(reference_length);
+      if(result.support < 3 && reference_length > 0) {
+        // One or two points fit no plane (their spread is a point or a line): take the oriented
+        // normal instead of an arbitrary direction of the degenerate covariance.
+        for(std::size_t k = 0; k < 3; ++k) e.vector[k] = reference[k] / reference_length;
+      } else if(agreement < 0) {
         for(double& v : e.vector) v = -v;
+      }
     }
     const double a[3] = {o[0] + c[0], o[1] + c[1], o[2] + c[2]};
     result.average = Point_3(a[0], a[1], a[2]);
@@ -427,7 +436,7 @@ private:
       orient_normals();
   }
 
-  // Hoppe's propagation: Prim's algorithm on the r-SIG with costs 1 - |n_i . n_j|, one tree per
+  // Hoppe's propagation: Prim's algorithm on the r-SIG, one tree per
   // connected component, rooted at its highest point with its normal turned upwards; each point's
   // normal is flipped to agree with its parent's.
   void orient_normals()
@@ -468,9 +477,17 @@ private:
         for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) {
           const std::size_t w = neighbor_[k];
           if(done[w]) continue;
-          double c = 0;
-          for(int j = 0; j < 3; ++j) c += normal[3 * v + std::size_t(j)] * normal[3 * w + std::size_t(j)];
-          heap.push({1 - std::abs(c), {std::uint32_t(w), std::uint32_t(v)}});
+          // 1 - |n_v . n_w| as Hoppe's, plus how much the edge runs along the two normals: an edge
+          // across a thin part (the two sides of an ear) joins nearly parallel normals too, and
+          // flipping over it would orient one side inwards; the tree goes around such parts.
+          double c = 0, across_v = 0, across_w = 0;
+          for(std::size_t j = 0; j < 3; ++j) {
+            c += normal[3 * v + j] * normal[3 * w + j];
+            const double e = (at(w)[j] - at(v)[j]) / length_[k];
+            across_v += e * normal[3 * v + j];
+            across_w += e * normal[3 * w + j];
+          }
+          heap.push({1 - std::abs(c) + std::abs(across_v) + std::abs(across_w), {std::uint32_t(w), std::uint32_t(v)}});
         }
       }
     }
