@@ -202,6 +202,7 @@ TEST_CASE("surface: on a graph built beforehand, pruned or not", "[surface]")
   CHECK(on_pruned.project(Point_3(0, 0, 1.01)));
   const std::vector<Point_3> fewer(cloud.begin(), cloud.begin() + 1000);
   CHECK_THROWS_AS(PG::Point_set_surface_3<>(fewer, graph, o), PG::Invalid_input);
+  CHECK_THROWS_AS(PG::Point_set_surface_3<>(std::vector<Point_3>(), PG::Influence_graph(), o), PG::Invalid_input);
 }
 
 TEST_CASE("surface: normals propagated over a cloud with holes agree with its mesh", "[surface][normals]")

@@ -103,7 +103,8 @@ spanning tree of the r-SIG (Hoppe's method) with edge costs \f$ 1 - |n_i \cdot n
 highest point of each connected component, whose normal is made to point upwards (+z); so f has
 one sign on each side of the surface, and on a closed cloud the normals point outwards. Clouds with
 holes or several pieces are handled component by component. The zero set and the projection do
-not depend on the orientation.
+not depend on the orientation, except where fewer than three cloud points have a weight: there the
+oriented normal replaces the undetermined \f$ n(x) \f$.
 
 \tparam Kernel a \cgal kernel with `double` coordinates (default `CGAL::Epick`)
 */
@@ -386,6 +387,7 @@ private:
       }
     }
     const std::size_t n = size();
+    if(n == 0) throw Invalid_input("the cloud has no points");
     if(given != nullptr && given->number_of_points != n)
       throw Invalid_input("the graph was made on " + std::to_string(given->number_of_points) + " points, the cloud has " +
                           std::to_string(n));
