@@ -12,6 +12,8 @@
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
 
+#include "generators/surface_samples.h"
+
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
@@ -117,24 +119,14 @@ namespace {
 
 typedef CGAL::Epick::Point_3 Point_3;
 
-std::vector<Point_3> noisy_sphere(std::size_t n, double noise, std::mt19937_64& g)
-{
-  std::normal_distribution<double> normal(0, 1);
-  std::vector<Point_3> p;
-  for(std::size_t i = 0; i < n; ++i) {
-    const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
-    const double r = 1 + noise * normal(g);
-    p.emplace_back(r * x / l, r * y / l, r * z / l);
-  }
-  return p;
-}
+using pg_gen::noisy_unit_sphere;
 
 } // namespace
 
 TEST_CASE("surface: projections onto a noisy sphere", "[surface]")
 {
   std::mt19937_64 g(11);
-  const std::vector<Point_3> cloud = noisy_sphere(5000, 0.005, g);
+  const std::vector<Point_3> cloud = noisy_unit_sphere(5000, 0.005, g);
   std::normal_distribution<double> normal(0, 1);
   std::uniform_real_distribution<double> u(-0.025, 0.025);
   for(auto [distance, eta] : {std::make_pair(PG::Surface_distance::euclidean, 2.0), std::make_pair(PG::Surface_distance::geodesic, 4.0)}) {
@@ -219,9 +211,9 @@ TEST_CASE("surface: a plane, its hole, a fixed bandwidth and bad input", "[surfa
 TEST_CASE("surface: oriented normals give f one sign on each side", "[surface]")
 {
   std::mt19937_64 g(14);
-  std::vector<Point_3> cloud = noisy_sphere(4000, 0.002, g);
+  std::vector<Point_3> cloud = noisy_unit_sphere(4000, 0.002, g);
   // A second, separate sphere: the orientation runs per connected component.
-  for(const Point_3& p : noisy_sphere(2000, 0.002, g)) cloud.emplace_back(p.x() * 0.5 + 3, p.y() * 0.5, p.z() * 0.5);
+  for(const Point_3& p : noisy_unit_sphere(2000, 0.002, g)) cloud.emplace_back(p.x() * 0.5 + 3, p.y() * 0.5, p.z() * 0.5);
   std::normal_distribution<double> normal(0, 1);
   for(PG::Surface_distance distance : {PG::Surface_distance::euclidean, PG::Surface_distance::geodesic}) {
     PG::Point_set_surface_options o;

@@ -16,6 +16,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/property_map.h>
 
+#include "generators/surface_samples.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -36,17 +38,7 @@ typedef K::Point_3 Point_3;
 typedef K::Vector_3 Vector_3;
 typedef K::Ray_3 Ray_3;
 
-std::vector<Point_3> noisy_unit_sphere(std::size_t n, double noise, std::mt19937_64& g)
-{
-  std::normal_distribution<double> normal(0, 1);
-  std::vector<Point_3> p;
-  for(std::size_t i = 0; i < n; ++i) {
-    const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
-    const double r = 1 + noise * normal(g);
-    p.emplace_back(r * x / l, r * y / l, r * z / l);
-  }
-  return p;
-}
+using pg_gen::noisy_unit_sphere;
 
 Vector_3 random_direction(std::mt19937_64& g)
 {
