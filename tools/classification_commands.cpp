@@ -12,6 +12,7 @@
 #include "classification_commands.h"
 
 #include "cli_error.h"
+#include "command_arguments.h"
 #include "number_parsing.h"
 #include "table_reader.h"
 
@@ -101,21 +102,7 @@ Training_options parse_arguments(int argc, char** argv)
   const std::string_view c = argv[1];
   o.command = c == "edit" ? Command::edit : (c == "clean" ? Command::clean : Command::classify);
   const std::string cmd = command_name(o.command);
-  bool options_done = false;
-  for(int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(options_done || a == "-" || a.empty() || a[0] != '-') {
-      o.inputs.push_back(a);
-      continue;
-    }
-    if(a == "--") {
-      options_done = true;
-      continue;
-    }
-    const auto value = [&]() -> std::string {
-      if(i + 1 >= argc) throw Cli_error(a + " needs a value");
-      return argv[++i];
-    };
+  o.inputs = parse_command_arguments(argc, argv, [&](const std::string& a, const auto& value) {
     const bool selecting = o.command != Command::classify;
     if(a == "--graph" && selecting) o.graph = value();
     else if(a == "--k") o.k = parse_positive("--k", value());
@@ -135,7 +122,7 @@ Training_options parse_arguments(int argc, char** argv)
       else throw Cli_error("--input-format must be csv or arff, got " + internal::quoted_token(v));
     } else if(a == "--quiet" || a == "-q") o.quiet = true;
     else throw Cli_error("unknown option " + internal::quoted_token(a) + " for " + cmd + " (see --help)");
-  }
+  });
   const std::size_t wanted = o.command == Command::classify ? 2 : 1;
   if(o.inputs.size() != wanted)
     throw Cli_error(cmd + " takes " + (wanted == 1 ? "one input, TRAIN" : "two inputs, TRAIN and QUERY") + "; got " +

@@ -13,6 +13,7 @@
 #include "surface_commands.h"
 
 #include "cli_error.h"
+#include "command_arguments.h"
 #include "number_parsing.h"
 #include "output_writers.h"
 #include "point_reader.h"
@@ -85,21 +86,7 @@ Surface_command_options parse_arguments(int argc, char** argv)
   for(const auto& [name, command] : command_names)
     if(std::string_view(argv[1]) == name) o.command = command;
   const std::string cmd = command_name(o.command);
-  bool options_done = false;
-  for(int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(options_done || a == "-" || a.empty() || a[0] != '-') {
-      o.inputs.push_back(a);
-      continue;
-    }
-    if(a == "--") {
-      options_done = true;
-      continue;
-    }
-    const auto value = [&]() -> std::string {
-      if(i + 1 >= argc) throw Cli_error(a + " needs a value");
-      return argv[++i];
-    };
+  o.inputs = parse_command_arguments(argc, argv, [&](const std::string& a, const auto& value) {
     if(a == "--distance") {
       const std::string v = value();
       if(v == "euclidean") o.surface.distance = PG::Surface_distance::euclidean;
@@ -125,7 +112,7 @@ Surface_command_options parse_arguments(int argc, char** argv)
     else if(a == "-o" || a == "--output") o.output = value();
     else if(a == "--quiet" || a == "-q") o.quiet = true;
     else throw Cli_error("unknown option " + internal::quoted_token(a) + " for " + cmd + " (see --help)");
-  }
+  });
   const std::size_t wanted = o.command == Command::mesh ? 1 : 2;
   if(o.inputs.size() != wanted)
     throw Cli_error(cmd + " takes " + (wanted == 1 ? "one input, CLOUD" : "two inputs, CLOUD and " +
