@@ -1736,6 +1736,83 @@ TEST_CASE("16D: inclusion chain and beta monotonicity on larger inputs", "[16d][
   CHECK(large_sweep<16>(pt::inputs(9)).failures == 0);
 }
 
+// Gabriel graphs of inputs large enough for every code path of the construction (the blocks of
+// the float filter, the visit by distance above 8 dimensions, the edges known from the other end,
+// several parallel ranges above 1024 sites), against a brute force on integer coordinates, where
+// (v - p).(v - r) is exact in 32-bit integers (|coordinate| < 2^10, at most 16 dimensions). Both
+// policies come from one pass: the smallest (v - p).(v - r) over v is >= 0 for an open edge and
+// > 0 for a closed one. Coordinates up to 1023 are in general position in practice; those in
+// [0, 3] (in [0, 7] in 4D) make many co-spherical sets, decided by the exact predicate.
+template <std::size_t D>
+std::array<Edges, 2> brute_force_gabriel(const std::vector<std::array<std::int32_t, D>>& x)
+{
+  std::array<Edges, 2> out;
+  const std::size_t n = x.size();
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t r = p + 1; r < n; ++r) {
+      std::int32_t least = std::numeric_limits<std::int32_t>::max();
+      for (std::size_t v = 0; v < n && least >= 0; ++v) {
+        if (v == p || v == r) continue;
+        std::int32_t dot = 0;
+        for (std::size_t k = 0; k < D; ++k) dot += (x[v][k] - x[p][k]) * (x[v][k] - x[r][k]);
+        least = std::min(least, dot);
+      }
+      if (least >= 0) out[0].emplace_back(p, r);
+      if (least > 0) out[1].emplace_back(p, r);
+    }
+  return out;
+}
+
+template <std::size_t D>
+void check_gabriel_against_brute_force(std::size_t n, std::int32_t coordinate_bound, Engine& e)
+{
+  std::set<std::array<std::int32_t, D>> seen;
+  std::vector<std::array<std::int32_t, D>> x;
+  std::uniform_int_distribution<std::int32_t> c(0, coordinate_bound);
+  while (x.size() < n) {
+    std::array<std::int32_t, D> a;
+    for (auto& v : a) v = c(e);
+    if (seen.insert(a).second) x.push_back(a);
+  }
+  std::vector<typename Kd<D>::Point_d> pts;
+  for (const auto& a : x) pts.emplace_back(a.begin(), a.end());
+  const std::array<Edges, 2> expected = brute_force_gabriel<D>(x);
+  Problems pr;
+  for (int closed = 0; closed < 2; ++closed) {
+    const auto np = P::neighborhood(policy(closed == 1));
+    const std::string what = std::to_string(n) + " points in [0, " + std::to_string(coordinate_bound) + "]^" +
+                             std::to_string(D) + (closed ? ", closed" : ", open");
+    compare_edges("gabriel of " + what, PG::make_gabriel_graph<CGAL::Sequential_tag>(pts, np).edges, expected[closed], pr);
+#ifdef CGAL_LINKED_WITH_TBB
+    compare_edges("Parallel_tag gabriel of " + what, PG::make_gabriel_graph<CGAL::Parallel_tag>(pts, np).edges,
+                  expected[closed], pr);
+#endif
+  }
+  const std::string first_problem = pr.empty() ? std::string() : pr.front().substr(0, 2000);
+  INFO(first_problem);
+  CHECK(pr.empty());
+  CHECK(expected[0].size() > n); // not a degenerate test: many edges
+}
+
+TEST_CASE("4D: Gabriel graph of 2500 integer points equals a brute force", "[4d][brute]")
+{
+  Engine e(4041);
+  check_gabriel_against_brute_force<4>(2500, 1023, e);
+  check_gabriel_against_brute_force<4>(2000, 7, e);
+}
+TEST_CASE("8D: Gabriel graph of 1300 integer points equals a brute force", "[8d][brute]")
+{
+  Engine e(8081);
+  check_gabriel_against_brute_force<8>(1300, 1023, e);
+  check_gabriel_against_brute_force<8>(1300, 3, e);
+}
+TEST_CASE("16D: Gabriel graph of 1100 integer points equals a brute force", "[16d][brute]")
+{
+  Engine e(16161);
+  check_gabriel_against_brute_force<16>(1100, 1023, e);
+  check_gabriel_against_brute_force<16>(1100, 3, e);
+}
+
 TEST_CASE("4D: hand-worked cases and invalid input", "[4d][named]") { run_named<4>(); }
 TEST_CASE("8D: hand-worked cases and invalid input", "[8d][named]") { run_named<8>(); }
 TEST_CASE("16D: hand-worked cases and invalid input", "[16d][named]") { run_named<16>(); }

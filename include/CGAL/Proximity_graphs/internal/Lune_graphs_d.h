@@ -14,6 +14,7 @@
 #include <CGAL/Proximity_graphs/internal/Edge_sorting.h>
 #include <CGAL/Proximity_graphs/internal/Exact_coordinates.h>
 #include <CGAL/Proximity_graphs/internal/Point_kd_tree.h>
+#include <CGAL/Proximity_graphs/internal/Relative_sites.h>
 #include <CGAL/Proximity_graphs/internal/Union_find.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
 
@@ -81,12 +82,13 @@ public:
     // Bound of the error of an approximate dot product (a - b).(c - d) of mapped coordinates: each
     // difference is off by at most 2 e (e the coordinate error) plus its rounding.
     e_ = frame_.coordinate_error * (1 + 1e-10);
-    const double c = 2 * e_ + Approximate_frame::unit; // see ball_sign()
-    ball_coordinate_ = 1.01 * c;
-    ball_absolute_ = 1.01 * 2 * d_ * c * c + 1e-300;
-    ball_relative_ = 1.01 * 2 * (d_ + 2) * Approximate_frame::unit;
-    float_relative_ = 1.01 * (d_ + 4) * std::ldexp(1.0, -24);
-    float_absolute_ = d_ * std::ldexp(1.0, -120);
+    const double c = 2 * e_ + Approximate_frame::unit; // see Relative_sites::ball_sign()
+    ball_factors_.coordinate = 1.01 * c;
+    ball_factors_.absolute = 1.01 * 2 * d_ * c * c + 1e-300;
+    ball_factors_.relative = 1.01 * 2 * (d_ + 2) * Approximate_frame::unit;
+    ball_factors_.float_relative = 1.01 * (d_ + 4) * std::ldexp(1.0, -24);
+    ball_factors_.float_absolute = d_ * std::ldexp(1.0, -120);
+    visit_all_ = d_ >= visit_all_dimension;
   }
 
   std::size_t size() const { return input_index_.size(); }
@@ -140,123 +142,24 @@ private:
   const double* point(std::size_t position) const { return tree_->point(position); }
   std::size_t at(std::size_t position) const { return input_index_[position]; }
 
-  // Sites seen from one site p, relative to it: w = (mapped site) - (mapped p), computed once per
-  // site and p, with |w|^2 (summed as squared_distance_of() sums, so that the frame's distance
-  // bounds apply to it), |w| and the L1 norm of w, which the error bound of ball_sign() needs.
-  struct Relative_sites
-  {
-    int d = 0, df = 0; // df: d rounded up to a multiple of 4, the stride of `f`
-    std::vector<double> w, norm2, norm, l1;
-    std::vector<float> f; // w rounded to float, padded with zeros: for the first filter
-    std::vector<Id> site;
-
-    void set_dimension(int dimension)
-    {
-      d = dimension;
-      df = (d + 3) / 4 * 4;
-    }
-    std::size_t size() const { return site.size(); }
-    const double* at(std::size_t i) const { return w.data() + i * std::size_t(d); }
-    const float* at_float(std::size_t i) const { return f.data() + i * std::size_t(df); }
-    void clear() { w.clear(); f.clear(); norm2.clear(); norm.clear(); l1.clear(); site.clear(); }
-    void push(Id s, const double* y, const double* x)
-    {
-      double n2 = 0, l = 0;
-      for(int k = 0; k < d; ++k) {
-        const double t = y[k] - x[k];
-        w.push_back(t);
-        f.push_back(float(t));
-        n2 += t * t;
-        l += std::abs(t);
-      }
-      f.resize(f.size() + std::size_t(df - d), 0.0f);
-      site.push_back(s);
-      norm2.push_back(n2);
-      norm.push_back(std::sqrt(n2));
-      l1.push_back(l);
-    }
-    void pop()
-    {
-      w.resize(w.size() - std::size_t(d));
-      f.resize(f.size() - std::size_t(df));
-      site.pop_back();
-      norm2.pop_back();
-      norm.pop_back();
-      l1.pop_back();
-    }
-    void swap_entries(std::size_t i, std::size_t j)
-    {
-      std::swap_ranges(w.begin() + std::ptrdiff_t(i * std::size_t(d)), w.begin() + std::ptrdiff_t((i + 1) * std::size_t(d)),
-                       w.begin() + std::ptrdiff_t(j * std::size_t(d)));
-      std::swap_ranges(f.begin() + std::ptrdiff_t(i * std::size_t(df)), f.begin() + std::ptrdiff_t((i + 1) * std::size_t(df)),
-                       f.begin() + std::ptrdiff_t(j * std::size_t(df)));
-      std::swap(site[i], site[j]);
-      std::swap(norm2[i], norm2[j]);
-      std::swap(norm[i], norm[j]);
-      std::swap(l1[i], l1[j]);
-    }
-  };
-
-  // The sign of (v-p).(v-r) = a.a - a.b, a = v - p and b = r - p (entries i of `va` and j of `vb`)
-  // when an error bound decides it, else 0. The bound of the double evaluation (factors `ball_*_`,
-  // set in the constructor):
-  //  - each computed coordinate of a and b is within c = 2e + u of the true mapped difference
-  //    (e the coordinate error, u = 2^-53 the rounding of the difference, which is at most 1), so
-  //    the true value differs from a.(a - b) by at most c (|a|_1 + |a - b|_1) + c |a|_1 + 2 d c^2
-  //    <= c (3 |a|_1 + |b|_1) + 2 d c^2;
-  //  - a.a and a.b are sums of d products, each within d u / (1 - d u) times the sum of the
-  //    absolute products, that is |a|^2 and |a| |b| at most; their difference adds a rounding u;
-  //    all of this is below 2 (d + 2) u (|a|^2 + |a| |b|) with the roundings of |a|_1, |a|^2 and
-  //    |a| themselves, and the factor 1.01 covers their products;
-  //  - 1e-300 covers products that underflow.
-  // A first filter computes a.b in float from a and b rounded to float: that adds at most
-  // (d + 4) 2^-24 |a| |b| (two conversions, the products, the sums; `float_relative_`) and, for
-  // conversions and products that underflow, d 2^-120 (`float_absolute_`). Only when that does not
-  // decide is a.b computed in double.
-  int ball_sign(const Relative_sites& va, std::size_t i, const Relative_sites& vb, std::size_t j) const
-  {
-    const double nn = va.norm[i] * vb.norm[j];
-    const double bound = ball_coordinate_ * (3 * va.l1[i] + vb.l1[j]) + ball_absolute_ +
-                         ball_relative_ * (va.norm2[i] + nn);
-    {
-      const float* a = va.at_float(i);
-      const float* b = vb.at_float(j);
-      // four partial sums (one SIMD register): the error bounds hold for any order of the sum
-      float s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-      for(int k = 0; k < va.df; k += 4) {
-        s0 += a[k] * b[k];
-        s1 += a[k + 1] * b[k + 1];
-        s2 += a[k + 2] * b[k + 2];
-        s3 += a[k + 3] * b[k + 3];
-      }
-      const double s = va.norm2[i] - double((s0 + s1) + (s2 + s3));
-      const double float_bound = bound + float_relative_ * nn + float_absolute_;
-      if(s > float_bound) return 1;
-      if(s < -float_bound) return -1;
-    }
-    const double* a = va.at(i);
-    const double* b = vb.at(j);
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    int k = 0;
-    for(; k + 4 <= d_; k += 4) {
-      s0 += a[k] * b[k];
-      s1 += a[k + 1] * b[k + 1];
-      s2 += a[k + 2] * b[k + 2];
-      s3 += a[k + 3] * b[k + 3];
-    }
-    for(; k < d_; ++k) s0 += a[k] * b[k];
-    const double s = va.norm2[i] - ((s0 + s1) + (s2 + s3));
-    return s > bound ? 1 : (s < -bound ? -1 : 0);
-  }
-
-  // Whether site v (entry i of `vv`) removes the edge pr (r entry j of `vr`) under the policy.
-  bool kills_gabriel(std::size_t p, const Relative_sites& vv, std::size_t i, const Relative_sites& vr, std::size_t j,
+  // Whether site v (entry i of `vv`) removes the edge pr, r the target, under the policy, where
+  // the float filter of Relative_sites could not tell: the double evaluation, then the exact
+  // predicate.
+  bool kills_gabriel(std::size_t p, const Relative_sites& vv, std::size_t i, const Relative_sites::Target& r,
                      Neighborhood policy) const
   {
-    const int a = ball_sign(vv, i, vr, j);
+    if(vv.site(i) == r.site) return false; // r itself, on the sphere
+    const int a = vv.ball_sign(i, r);
     if(a != 0) return a < 0;
-    const Sign s = exact_->diametral_ball_sign(at(p), at(vr.site[j]), at(vv.site[i]));
+    const Sign s = exact_->diametral_ball_sign(at(p), at(r.site), at(vv.site(i)));
     return s == NEGATIVE || (s == ZERO && policy == Neighborhood::closed);
+  }
+
+  // The first entry of `vv` in [begin, end) that removes the edge pr, r the target, or end.
+  std::size_t first_killer(std::size_t p, const Relative_sites& vv, std::size_t begin, std::size_t end,
+                           const Relative_sites::Target& r, Neighborhood policy) const
+  {
+    return vv.first_inside(r, begin, end, [&](std::size_t i) { return kills_gabriel(p, vv, i, r, policy); });
   }
 
   // Sign of (a - b).(c - d) from the mapped coordinates when the error bound decides it, else 0
@@ -297,15 +200,98 @@ private:
   struct Gabriel_scratch
   {
     Relative_sites eliminators;                 // the candidates of p, in move-to-front order
-    std::vector<std::uint32_t> added;           // for each eliminator, when it was added
+    Relative_sites candidates;                  // the same sites, in the order they were added
+    std::vector<std::uint32_t> added;           // for each eliminator, its rank in `candidates`
     std::vector<std::pair<Id, double>> visited; // each site met and its squared distance to p
-    std::vector<std::size_t> survivors;         // the candidates r > p left for the last test
+    std::vector<std::size_t> survivors;         // entries of `candidates`: those r > p left for step 3
+    std::vector<std::size_t> order;
     std::vector<double> centre;
     std::vector<char> is_eliminator;            // by position, all 0 between two calls
     std::vector<std::size_t> bucket;            // where each bucket of `near` begins
     std::vector<Id> sorted;
-    Relative_sites near;                        // the sites within the cut, by bucket of distance
+    Relative_sites near;                        // the other sites within the cut, by bucket of distance
+    Relative_sites::Target target;
+    std::vector<double> distance;               // visit_by_distance(): by position
+    std::vector<Id> by_distance;                // the sites in the order of the visit
+    std::vector<float> relative;                // their r - p in float, in that order
+    std::vector<double> l1;                     // their |r - p|_1, in that order
+    std::vector<std::size_t> count;
+    double visit_scale = 0;                     // of the buckets of visit_by_distance()
+    std::vector<Id> found;                      // the neighbours r > p
+    std::vector<char> is_below;                 // by position: known neighbours r < p; 0 between calls
   };
+
+  // What the sites computed before p by the same call of gabriel_local()'s loop (the sites
+  // [begin, p)) tell about p: `below[p - begin]` lists those of them that are its neighbours, so
+  // another site of that range is not one. Each call computes its range in increasing order; on
+  // one thread that is every site, so each edge is tested from one side only.
+  struct Known_neighbours
+  {
+    std::size_t begin, end;
+    std::vector<std::vector<Id>> below;
+
+    Known_neighbours(std::size_t b, std::size_t e) : begin(b), end(e), below(e - b) {}
+    bool known(std::size_t r, std::size_t p) const { return r >= begin && r < p; }
+    // p's neighbours r > p, for the sites r that come later in the range
+    void publish(std::size_t p, const std::vector<Id>& above)
+    {
+      for(const Id r : above)
+        if(r < end) below[r - begin].push_back(Id(p));
+      std::vector<Id>().swap(below[p - begin]);
+    }
+  };
+
+  // The bucket of visit_by_distance() of a squared distance s (sites are visited by increasing
+  // bucket); the bucket of the squared distances computed by Relative_sites::make_target(), which
+  // sums as frame_.squared_distance() does.
+  static std::size_t visit_bucket(const Gabriel_scratch& g, double s)
+  {
+    return (std::min)(visit_buckets - 1, std::size_t(s * g.visit_scale));
+  }
+
+  // Calls visit(target) for every site r but p, roughly nearest first: by buckets of squared
+  // distance (the order changes only the speed of gabriel_of()). In high dimensions the kd-tree
+  // can skip almost no box, and computing every distance once costs less than its traversal. The
+  // float vectors r - p are written in the order of the visit, which then reads memory in
+  // sequence rather than at random.
+  template <class Visit>
+  void visit_by_distance(std::size_t p, Gabriel_scratch& g, const Visit& visit) const
+  {
+    const std::size_t n = size(), nb = visit_buckets, d = std::size_t(d_);
+    const double* x = point(p);
+    g.distance.resize(n);
+    double largest = 0;
+    for(std::size_t r = 0; r < n; ++r) {
+      g.distance[r] = frame_.squared_distance(point(r), x); // as Relative_sites::make_target()
+      largest = (std::max)(largest, g.distance[r]);
+    }
+    g.visit_scale = largest > 0 ? double(nb) / largest : 0.0;
+    g.count.assign(nb + 1, 0);
+    for(std::size_t r = 0; r < n; ++r) ++g.count[visit_bucket(g, g.distance[r]) + 1];
+    for(std::size_t b = 0; b < nb; ++b) g.count[b + 1] += g.count[b];
+    g.by_distance.resize(n);
+    g.relative.resize(n * d);
+    g.l1.resize(n);
+    for(std::size_t r = 0; r < n; ++r) {
+      const std::size_t slot = g.count[visit_bucket(g, g.distance[r])]++;
+      const double* y = point(r);
+      float* b = g.relative.data() + slot * d;
+      double l = 0;
+      for(std::size_t k = 0; k < d; ++k) {
+        const double c = y[k] - x[k];
+        b[k] = float(c);
+        l += std::abs(c);
+      }
+      g.by_distance[slot] = Id(r);
+      g.l1[slot] = l;
+    }
+    for(std::size_t slot = 0; slot < n; ++slot) {
+      const Id r = g.by_distance[slot];
+      if(r == p) continue;
+      Relative_sites::set_target(r, g.relative.data() + slot * d, g.distance[r], g.l1[slot], point(r), x, g.target);
+      visit(g.target);
+    }
+  }
 
   // The box tests, which only save time: each box is tested against the first `box_tests`
   // eliminators (the last successful ones), and the tests stop for a site p when more than
@@ -313,6 +299,8 @@ private:
   // seldom beyond any hyperplane, and testing them would cost more than visiting them.
   static constexpr std::size_t box_tests = 32, box_trials = 256, box_reward = 4;
   static constexpr std::size_t buckets = 256;
+  static constexpr int visit_all_dimension = 8;
+  static constexpr std::size_t visit_buckets = 1024;
 
   // The Gabriel edges pr with p < r, appended to `edges`.
   //
@@ -320,24 +308,39 @@ private:
   //    the eliminators (the candidates found so far) and becomes one if none removes pr. A box
   //    beyond the hyperplane of an eliminator q (min over the box of (y - q).(q - p) > 0, with a
   //    margin for the rounding) holds no candidate and is skipped.
-  // 2. A site v that removes pr is strictly inside the ball of diameter pr, so |pv| < |pr|: its
+  // 2. Each candidate r > p is tested against the eliminators added after it (those added before
+  //    were tested in 1).
+  // 3. A site v that removes pr is strictly inside the ball of diameter pr, so |pv| < |pr|: its
   //    approximate squared distance to p is within the cut of r (frame_.squared_cut() bounds the
-  //    error of the approximate distances). Such an eliminator cannot remove pr, nor can any
-  //    site beyond the cut, which saves the test. Each candidate r > p is tested against the
-  //    eliminators added after it (those added before were tested in 1).
-  // 3. When the cut of a surviving candidate r is below the distance of every skipped box, all
-  //    sites within it were visited: they are tested (stopping at the first that removes pr),
-  //    taken from buckets of distance so that only those within the cut are read. Otherwise the
-  //    diametral ball of pr is searched with the kd-tree. pr is an edge when no site removes it.
-  // Every test is exact (ball_sign() when its bound decides, else the exact predicate), so the
-  // edges do not depend on the order of the visit, and each p is computed on its own: the
-  // parallel code path gives the same edges.
-  void gabriel_of(std::size_t p, Neighborhood policy, Gabriel_scratch& g, std::vector<Local_edge>& edges) const
+  //    error of the approximate distances). When the cut of a surviving candidate r is below the
+  //    distance of every skipped box, all sites within it were visited: those that are not
+  //    eliminators (which were tested in 1 and 2) are tested, taken from buckets of distance so
+  //    that only those within the cut are read. Otherwise the diametral ball of pr is searched with
+  //    the kd-tree. pr is an edge when no site removes it.
+  // The tests of one r against many sites run in blocks (Relative_sites::first_inside()), without
+  // the early exit a test by test loop would have inside a block; sites beyond the cut are tested
+  // too, which cannot change an answer. Every test is exact (the float or double filter when its
+  // bound decides, else the exact predicate), so the edges do not depend on the order of the
+  // visit, and each p is computed on its own: the parallel code path gives the same edges. The cost
+  // is dominated by step 1: about c^2 / 2 tests for c candidates, which in high dimensions are
+  // little more than the Gabriel neighbours.
+  void gabriel_of(std::size_t p, Neighborhood policy, Gabriel_scratch& g, Known_neighbours& known,
+                  std::vector<Id>& above) const
+  {
+    g.found.clear();
+    g.is_below.resize(size(), 0);
+    for(const Id r : known.below[p - known.begin]) g.is_below[r] = 1;
+    find_gabriel_neighbours(p, policy, g, known);
+    for(const Id r : known.below[p - known.begin]) g.is_below[r] = 0;
+    known.publish(p, g.found);
+    above = g.found;
+    std::sort(above.begin(), above.end());
+  }
+
+  void find_gabriel_neighbours(std::size_t p, Neighborhood policy, Gabriel_scratch& g, const Known_neighbours& known) const
   {
     Relative_sites& el = g.eliminators;
-    el.set_dimension(d_);
-    g.near.set_dimension(d_);
-    el.clear();
+    el.reset(d_, ball_factors_);
     g.added.clear();
     g.visited.clear();
     const double* x = point(p);
@@ -349,7 +352,7 @@ private:
       if(boxes_tested > box_trials + box_reward * boxes_skipped) return false;
       ++boxes_tested;
       for(std::size_t e = 0; e < el.size() && e < box_tests; ++e) {
-        const double* y = point(el.site[e]);
+        const double* y = point(el.site(e));
         double s = 0, spread = 0;
         for(int k = 0; k < d_; ++k) {
           const double wk = y[k] - x[k];
@@ -370,100 +373,130 @@ private:
       }
       return false;
     };
-    tree_->nearest_first(x, skip, [&](std::size_t begin_leaf, std::size_t end_leaf) {
-      for(std::size_t r = begin_leaf; r < end_leaf; ++r) {
-        if(r == p) continue;
-        // r is appended to the eliminators, and removed again when an eliminator removes pr
-        el.push(Id(r), point(r), x);
-        const std::size_t j = el.size() - 1;
-        g.visited.emplace_back(Id(r), el.norm2[j]);
-        const double cut_r = frame_.squared_cut(el.norm2[j]);
-        bool removed = false;
-        for(std::size_t e = 0; e < j && !removed; ++e)
-          if(el.norm2[e] <= cut_r && kills_gabriel(p, el, e, el, j, policy)) {
-            removed = true;
-            // the last successful eliminator first: it is likely to remove the next ones
-            if(e > 0) {
-              el.swap_entries(e, 0);
-              std::swap(g.added[e], g.added[0]);
-            }
-          }
-        if(removed) el.pop();
-        else {
-          g.added.push_back(std::uint32_t(j));
-          any_after_p = any_after_p || r > p;
-        }
+    const auto visit = [&](const Relative_sites::Target& t) {
+      // r becomes an eliminator unless one removes pr
+      const std::size_t r = t.site;
+      g.visited.emplace_back(Id(r), t.norm2);
+      // Most sites are removed by the first block of eliminators (the last successful one is
+      // first). For a site r < p that survives it, the computation of r may already have told
+      // whether pr is an edge: if so, r is an eliminator (a neighbour) or nothing, untested.
+      const std::size_t head = (std::min)(el.size(), Relative_sites::lanes);
+      std::size_t e = first_killer(p, el, 0, head, t, policy);
+      const bool is_known = e == head && known.known(r, p);
+      if(is_known && !g.is_below[r]) return;
+      if(e == head && !is_known) e = first_killer(p, el, head, el.size(), t, policy);
+      if(e < el.size()) {
+        // the last successful eliminator first: it is likely to remove the next ones
+        el.swap_entries(e, 0);
+        std::swap(g.added[e], g.added[0]);
+      } else {
+        g.added.push_back(std::uint32_t(el.size()));
+        el.push(t);
+        any_after_p = any_after_p || r > p;
       }
-    });
+    };
+    if(visit_all_) visit_by_distance(p, g, visit);
+    else
+      tree_->nearest_first(x, skip, [&](std::size_t begin_leaf, std::size_t end_leaf) {
+        for(std::size_t r = begin_leaf; r < end_leaf; ++r)
+          if(r != p) {
+            el.make_target(Id(r), point(r), x, g.target);
+            visit(g.target);
+          }
+      });
     if(!any_after_p) return;
+
+    // The eliminators in the order they were added: an eliminator added when there were j of them
+    // is the j-th survivor, so `added` is a permutation.
+    const std::size_t m = el.size();
+    Relative_sites& candidates = g.candidates;
+    candidates.reset(d_, ball_factors_);
+    g.order.resize(m);
+    for(std::size_t e = 0; e < m; ++e) g.order[g.added[e]] = e;
+    for(std::size_t k = 0; k < m; ++k) {
+      el.make_target(g.order[k], g.target);
+      candidates.push(g.target);
+    }
 
     // the candidates r > p that no later eliminator removes; the largest cut of those that can be
     // decided from the visited sites
     g.survivors.clear();
     double cut = 0;
-    for(std::size_t j = 0; j < el.size(); ++j) {
-      if(el.site[j] < p) continue;
-      const double cut_r = frame_.squared_cut(el.norm2[j]);
-      bool removed = false;
-      for(std::size_t e = 0; e < el.size() && !removed; ++e)
-        removed = g.added[e] > g.added[j] && el.norm2[e] <= cut_r && kills_gabriel(p, el, e, el, j, policy);
-      if(removed) continue;
+    for(std::size_t j = 0; j < m; ++j) {
+      if(candidates.site(j) < p) continue;
+      const double cut_r = frame_.squared_cut(candidates.norm2(j));
+      // visited by buckets of distance: the eliminators after the bucket of the cut are beyond it
+      std::size_t end = m;
+      if(visit_all_) {
+        const std::size_t last_bucket = visit_bucket(g, cut_r);
+        for(std::size_t lo = j + 1; lo < end;) {
+          const std::size_t mid = lo + (end - lo) / 2;
+          if(visit_bucket(g, candidates.norm2(mid)) <= last_bucket) lo = mid + 1;
+          else end = mid;
+        }
+      }
+      candidates.make_target(j, g.target);
+      if(first_killer(p, candidates, j + 1, end, g.target, policy) < end) continue;
       g.survivors.push_back(j);
       if(cut_r < unvisited) cut = (std::max)(cut, cut_r);
     }
     if(g.survivors.empty()) return;
-    // counting sort of the visited sites within the cut by bucket of squared distance
+    // counting sort of the other visited sites within the cut by bucket of squared distance
+    g.is_eliminator.resize(size(), 0);
+    for(std::size_t e = 0; e < m; ++e) g.is_eliminator[el.site(e)] = 1;
     const double scale = cut > 0 ? double(buckets) / cut : 0.0;
     const auto bucket_of = [&](double s) { return (std::min)(buckets - 1, std::size_t(s * scale)); };
+    const auto is_near = [&](const std::pair<Id, double>& v) { return v.second <= cut && !g.is_eliminator[v.first]; };
     g.bucket.assign(buckets + 1, 0);
     for(const auto& v : g.visited)
-      if(v.second <= cut) ++g.bucket[bucket_of(v.second) + 1];
+      if(is_near(v)) ++g.bucket[bucket_of(v.second) + 1];
     for(std::size_t b = 0; b < buckets; ++b) g.bucket[b + 1] += g.bucket[b];
     g.sorted.resize(g.bucket[buckets]);
     for(const auto& v : g.visited)
-      if(v.second <= cut) g.sorted[g.bucket[bucket_of(v.second)]++] = v.first;
+      if(is_near(v)) g.sorted[g.bucket[bucket_of(v.second)]++] = v.first;
     for(std::size_t b = buckets; b > 0; --b) g.bucket[b] = g.bucket[b - 1]; // back to the starts
     g.bucket[0] = 0;
-    g.near.clear();
-    for(const Id v : g.sorted) g.near.push(v, point(v), x);
-    g.is_eliminator.resize(size(), 0);
-    for(std::size_t e = 0; e < el.size(); ++e) g.is_eliminator[el.site[e]] = 1;
+    for(std::size_t e = 0; e < m; ++e) g.is_eliminator[el.site(e)] = 0;
+    g.near.reset(d_, ball_factors_);
+    for(const Id v : g.sorted) {
+      g.near.make_target(v, point(v), x, g.target);
+      g.near.push(g.target);
+    }
 
     std::size_t last = 0; // the site of `near` that removed the last edge, tried first
     for(const std::size_t j : g.survivors) {
-      const double cut_r = frame_.squared_cut(el.norm2[j]);
+      const Id r = candidates.site(j);
+      const double cut_r = frame_.squared_cut(candidates.norm2(j));
       if(!(cut_r < unvisited)) {
         // sites of skipped boxes may be in the ball: search it
-        if(gabriel_ball_is_empty(p, el.site[j], policy, g.centre)) edges.emplace_back(Id(p), el.site[j]);
+        if(gabriel_ball_is_empty(p, r, policy, g.centre)) g.found.push_back(r);
         continue;
       }
       // every site within the cut of r was visited, and every eliminator tested
       const std::size_t end = g.bucket[bucket_of(cut_r) + 1];
-      const auto kills = [&](std::size_t i) {
-        return g.near.norm2[i] <= cut_r && !g.is_eliminator[g.near.site[i]] && kills_gabriel(p, g.near, i, el, j, policy);
-      };
-      bool removed = last < end && kills(last);
-      for(std::size_t i = 0; i < end && !removed; ++i)
-        if(kills(i)) {
-          removed = true;
-          last = i;
-        }
-      if(!removed) edges.emplace_back(Id(p), el.site[j]);
+      candidates.make_target(j, g.target);
+      bool removed = last < end && first_killer(p, g.near, last, last + 1, g.target, policy) == last;
+      if(!removed) {
+        const std::size_t i = first_killer(p, g.near, 0, end, g.target, policy);
+        removed = i < end;
+        if(removed) last = i;
+      }
+      if(!removed) g.found.push_back(r);
     }
-    for(std::size_t e = 0; e < el.size(); ++e) g.is_eliminator[el.site[e]] = 0;
   }
 
   // The Gabriel edges pr with p < r (positions).
   std::vector<Local_edge> gabriel_local(Neighborhood policy) const
   {
-    std::vector<std::vector<Local_edge>> parts((size() + 255) / 256);
-    for_each_chunk<ConcurrencyTag>(parts.size(), [&](std::size_t begin, std::size_t end) {
+    std::vector<std::vector<Id>> above(size());
+    for_each_chunk<ConcurrencyTag>(size(), [&](std::size_t begin, std::size_t end) {
       Gabriel_scratch scratch;
-      for(std::size_t c = begin; c < end; ++c)
-        for(std::size_t p = c * 256; p < (std::min)(size(), (c + 1) * 256); ++p) gabriel_of(p, policy, scratch, parts[c]);
+      Known_neighbours known(begin, end);
+      for(std::size_t p = begin; p < end; ++p) gabriel_of(p, policy, scratch, known, above[p]);
     });
     std::vector<Local_edge> edges;
-    for(const auto& part : parts) edges.insert(edges.end(), part.begin(), part.end());
+    for(std::size_t p = 0; p < size(); ++p)
+      for(const Id r : above[p]) edges.emplace_back(Id(p), r);
     return edges;
   }
 
@@ -500,7 +533,8 @@ private:
   Approximate_frame frame_;
   int d_;
   double e_;
-  double ball_coordinate_, ball_absolute_, ball_relative_, float_relative_, float_absolute_;
+  Ball_filter_factors ball_factors_;
+  bool visit_all_; // gabriel_of() visits the sites by visit_by_distance(), not with the kd-tree
   std::vector<std::size_t> input_index_;
   std::unique_ptr<Point_kd_tree> tree_;
 };
