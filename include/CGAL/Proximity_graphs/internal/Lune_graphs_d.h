@@ -88,7 +88,6 @@ public:
     ball_factors_.relative = 1.01 * 2 * (d_ + 2) * Approximate_frame::unit;
     ball_factors_.float_relative = 1.01 * (d_ + 4) * std::ldexp(1.0, -24);
     ball_factors_.float_absolute = d_ * std::ldexp(1.0, -120);
-    visit_all_ = d_ >= visit_all_dimension;
   }
 
   std::size_t size() const { return input_index_.size(); }
@@ -216,6 +215,7 @@ private:
     std::vector<float> relative;                // their r - p in float, in that order
     std::vector<double> l1;                     // their |r - p|_1, in that order
     std::vector<std::size_t> count;
+    bool visit_all = false;                     // visit by visit_by_distance(), not with the kd-tree
     double visit_scale = 0;                     // of the buckets of visit_by_distance()
     std::vector<Id> found;                      // the neighbours r > p
     std::vector<char> is_below;                 // by position: known neighbours r < p; 0 between calls
@@ -377,14 +377,18 @@ private:
       // r becomes an eliminator unless one removes pr
       const std::size_t r = t.site;
       g.visited.emplace_back(Id(r), t.norm2);
-      // Most sites are removed by the first block of eliminators (the last successful one is
-      // first). For a site r < p that survives it, the computation of r may already have told
-      // whether pr is an edge: if so, r is an eliminator (a neighbour) or nothing, untested.
+      // Most sites are removed by the last successful eliminator, tested alone first (in low
+      // dimensions one test costs less than a block), or by the rest of the first block. For a
+      // site r < p that survives them, the computation of r may already have told whether pr is
+      // an edge: if so, r is an eliminator (a neighbour) untested.
+      if(el.size() > 0 && kills_gabriel(p, el, 0, t, policy)) return;
       const std::size_t head = (std::min)(el.size(), Relative_sites::lanes);
-      std::size_t e = first_killer(p, el, 0, head, t, policy);
+      std::size_t e = first_killer(p, el, 1, head, t, policy);
       const bool is_known = e == head && known.known(r, p);
-      if(is_known && !g.is_below[r]) return;
-      if(e == head && !is_known) e = first_killer(p, el, head, el.size(), t, policy);
+      // A known non-neighbour is left out, except with the kd-tree: its box tests need all the
+      // eliminators they can get, and tested the site may become one.
+      if(is_known && !g.is_below[r] && g.visit_all) return;
+      if(e == head && !(is_known && g.is_below[r])) e = first_killer(p, el, head, el.size(), t, policy);
       if(e < el.size()) {
         // the last successful eliminator first: it is likely to remove the next ones
         el.swap_entries(e, 0);
@@ -395,7 +399,7 @@ private:
         any_after_p = any_after_p || r > p;
       }
     };
-    if(visit_all_) visit_by_distance(p, g, visit);
+    if(g.visit_all) visit_by_distance(p, g, visit);
     else
       tree_->nearest_first(x, skip, [&](std::size_t begin_leaf, std::size_t end_leaf) {
         for(std::size_t r = begin_leaf; r < end_leaf; ++r)
@@ -427,7 +431,7 @@ private:
       const double cut_r = frame_.squared_cut(candidates.norm2(j));
       // visited by buckets of distance: the eliminators after the bucket of the cut are beyond it
       std::size_t end = m;
-      if(visit_all_) {
+      if(g.visit_all) {
         const std::size_t last_bucket = visit_bucket(g, cut_r);
         for(std::size_t lo = j + 1; lo < end;) {
           const std::size_t mid = lo + (end - lo) / 2;
@@ -486,11 +490,32 @@ private:
   }
 
   // The Gabriel edges pr with p < r (positions).
+  // Whether gabriel_of() should visit every site by distance rather than with the kd-tree: from
+  // visit_all_dimension dimensions on, when the tree visits more than half of the sites for a
+  // sample of them (uniform data; data near a low-dimensional subspace keeps the tree).
+  bool kd_tree_visits_most(Neighborhood policy) const
+  {
+    if(d_ < visit_all_dimension || size() < 64) return false;
+    Gabriel_scratch g;
+    std::vector<Id> above;
+    std::size_t visited = 0;
+    const std::size_t samples = 16;
+    for(std::size_t k = 0; k < samples; ++k) {
+      const std::size_t p = k * (size() / samples);
+      Known_neighbours alone(p, p + 1);
+      gabriel_of(p, policy, g, alone, above);
+      visited += g.visited.size();
+    }
+    return visited > samples * size() / 2;
+  }
+
   std::vector<Local_edge> gabriel_local(Neighborhood policy) const
   {
+    const bool visit_all = kd_tree_visits_most(policy);
     std::vector<std::vector<Id>> above(size());
     for_each_chunk<ConcurrencyTag>(size(), [&](std::size_t begin, std::size_t end) {
       Gabriel_scratch scratch;
+      scratch.visit_all = visit_all;
       Known_neighbours known(begin, end);
       for(std::size_t p = begin; p < end; ++p) gabriel_of(p, policy, scratch, known, above[p]);
     });
@@ -534,7 +559,6 @@ private:
   int d_;
   double e_;
   Ball_filter_factors ball_factors_;
-  bool visit_all_; // gabriel_of() visits the sites by visit_by_distance(), not with the kd-tree
   std::vector<std::size_t> input_index_;
   std::unique_ptr<Point_kd_tree> tree_;
 };
