@@ -39,7 +39,8 @@ namespace internal {
 // Gabriel: every site q that is strictly inside the ball of diameter pr removes the edge pr
 // (closed policy: also on its sphere). Equivalently, r lies in the open half-space
 // H(p,q) = { x : (x - q).(q - p) > 0 } beyond the hyperplane through q orthogonal to pq. So, for
-// each site p, the other sites are visited nearest first with a kd-tree; each site found becomes
+// each site p, the other sites are visited nearest first (with a kd-tree, or by buckets of
+// distance where the tree would visit most sites anyway); each site found becomes
 // an eliminator, and every later site, or kd-tree box, lying in some H(p,q) is discarded without
 // further test (the heuristic of the reference text's Algorithm 7.2, made exact: a point or a box
 // is discarded only when the approximate test is beyond its error bound, else the exact
@@ -48,7 +49,8 @@ namespace internal {
 // (stopping at the first inside): those are nearer to p than r, so when no kd-tree box that near
 // was skipped they are all among the sites visited, else the ball is searched with the kd-tree.
 // Any site can serve as eliminator, whether or not it is itself a neighbour of p, so the order of
-// the visit changes only the speed (gabriel_of() has the details).
+// the visit changes only the speed, and so does leaving out a site whose edge to p is already
+// known from its own computation (gabriel_of() has the details).
 //
 // beta > 1 (RNG: beta = 2): the skeleton is a subgraph of the closed Gabriel graph on any input
 // (DESIGN §2), so its candidates are those edges, each confirmed by an exact search of its lune,
@@ -302,14 +304,17 @@ private:
   static constexpr int visit_all_dimension = 8;
   static constexpr std::size_t visit_buckets = 1024;
 
-  // The Gabriel edges pr with p < r, appended to `edges`.
+  // The Gabriel neighbours r > p of p, into g.found (find_gabriel_neighbours()), then made known
+  // to the later sites of the range.
   //
-  // 1. The other sites are visited nearest first with the kd-tree; each site r is tested against
-  //    the eliminators (the candidates found so far) and becomes one if none removes pr. A box
-  //    beyond the hyperplane of an eliminator q (min over the box of (y - q).(q - p) > 0, with a
-  //    margin for the rounding) holds no candidate and is skipped.
+  // 1. The other sites are visited nearest first (kd-tree or visit_by_distance()); each site r is
+  //    tested against the eliminators (the candidates found so far) and becomes one if none
+  //    removes pr; a site r < p whose edge to p is known (Known_neighbours) is an eliminator or
+  //    left out without that test. With the kd-tree, a box beyond the hyperplane of an
+  //    eliminator q (min over the box of (y - q).(q - p) > 0, with a margin for the rounding)
+  //    holds no candidate and is skipped.
   // 2. Each candidate r > p is tested against the eliminators added after it (those added before
-  //    were tested in 1).
+  //    were tested in 1); visited by buckets of distance, only those of the buckets up to its cut.
   // 3. A site v that removes pr is strictly inside the ball of diameter pr, so |pv| < |pr|: its
   //    approximate squared distance to p is within the cut of r (frame_.squared_cut() bounds the
   //    error of the approximate distances). When the cut of a surviving candidate r is below the
@@ -321,7 +326,7 @@ private:
   // the early exit a test by test loop would have inside a block; sites beyond the cut are tested
   // too, which cannot change an answer. Every test is exact (the float or double filter when its
   // bound decides, else the exact predicate), so the edges do not depend on the order of the
-  // visit, and each p is computed on its own: the parallel code path gives the same edges. The cost
+  // visit nor on which edges are known: the parallel code path gives the same edges. The cost
   // is dominated by step 1: about c^2 / 2 tests for c candidates, which in high dimensions are
   // little more than the Gabriel neighbours.
   void gabriel_of(std::size_t p, Neighborhood policy, Gabriel_scratch& g, Known_neighbours& known,
