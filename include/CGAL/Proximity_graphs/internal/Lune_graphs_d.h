@@ -200,16 +200,20 @@ private:
   // Per-thread scratch of gabriel_of().
   struct Gabriel_scratch
   {
-    Relative_sites eliminators;                 // the candidates of p, in move-to-front order
-    Relative_sites candidates;                  // the same sites, in the order they were added
-    std::vector<std::uint32_t> added;           // for each eliminator, its rank in `candidates`
-    std::vector<std::pair<Id, double>> visited; // each site met and its squared distance to p
-    std::vector<std::size_t> survivors;         // entries of `candidates`: those r > p left for step 3
-    std::vector<std::size_t> order;
+    Relative_sites eliminators;                 // the candidates of p, in the order they were found
+    struct Visited
+    {
+      Id site;
+      double norm2;          // squared distance to p
+      const float* b;        // r - p in float (visit_by_distance()), or null
+      double l1;             // |r - p|_1 where b is not null
+    };
+    std::vector<Visited> visited;               // each site met
+    std::vector<std::size_t> survivors;         // entries of `eliminators`: those r > p left for step 3
     std::vector<double> centre;
     std::vector<char> is_eliminator;            // by position, all 0 between two calls
     std::vector<std::size_t> bucket;            // where each bucket of `near` begins
-    std::vector<Id> sorted;
+    std::vector<Id> sorted;                     // entries of `visited`
     Relative_sites near;                        // the other sites within the cut, by bucket of distance
     Relative_sites::Target target;
     std::vector<double> distance;               // visit_by_distance(): by position
@@ -296,7 +300,7 @@ private:
   }
 
   // The box tests, which only save time: each box is tested against the first `box_tests`
-  // eliminators (the last successful ones), and the tests stop for a site p when more than
+  // eliminators (the nearest ones), and the tests stop for a site p when more than
   // box_trials + box_reward * (boxes skipped) boxes have been tested. In high dimensions boxes are
   // seldom beyond any hyperplane, and testing them would cost more than visiting them.
   static constexpr std::size_t box_tests = 32, box_trials = 256, box_reward = 4;
@@ -344,11 +348,10 @@ private:
 
   void find_gabriel_neighbours(std::size_t p, Neighborhood policy, Gabriel_scratch& g, const Known_neighbours& known) const
   {
-    Relative_sites& el = g.eliminators;
-    el.reset(d_, ball_factors_);
-    g.added.clear();
-    g.visited.clear();
     const double* x = point(p);
+    Relative_sites& el = g.eliminators;
+    el.reset(d_, ball_factors_, x);
+    g.visited.clear();
     // a lower bound of the approximate squared distance to p of the sites in the skipped boxes
     double unvisited = std::numeric_limits<double>::infinity();
     bool any_after_p = false;
@@ -381,25 +384,18 @@ private:
     const auto visit = [&](const Relative_sites::Target& t) {
       // r becomes an eliminator unless one removes pr
       const std::size_t r = t.site;
-      g.visited.emplace_back(Id(r), t.norm2);
-      // Most sites are removed by the last successful eliminator, tested alone first (in low
-      // dimensions one test costs less than a block), or by the rest of the first block. For a
-      // site r < p that survives them, the computation of r may already have told whether pr is
-      // an edge: if so, r is an eliminator (a neighbour) untested.
-      if(el.size() > 0 && kills_gabriel(p, el, 0, t, policy)) return;
+      g.visited.push_back({Id(r), t.norm2, g.visit_all ? t.b : nullptr, t.l1});
+      // Most sites are removed by the first block of eliminators (the nearest ones). For a site
+      // r < p that survives it, the computation of r may already have told whether pr is an
+      // edge: if so, r is an eliminator (a neighbour) untested.
       const std::size_t head = (std::min)(el.size(), Relative_sites::lanes);
-      std::size_t e = first_killer(p, el, 1, head, t, policy);
+      std::size_t e = first_killer(p, el, 0, head, t, policy);
       const bool is_known = e == head && known.known(r, p);
       // A known non-neighbour is left out, except with the kd-tree: its box tests need all the
       // eliminators they can get, and tested the site may become one.
       if(is_known && !g.is_below[r] && g.visit_all) return;
       if(e == head && !(is_known && g.is_below[r])) e = first_killer(p, el, head, el.size(), t, policy);
-      if(e < el.size()) {
-        // the last successful eliminator first: it is likely to remove the next ones
-        el.swap_entries(e, 0);
-        std::swap(g.added[e], g.added[0]);
-      } else {
-        g.added.push_back(std::uint32_t(el.size()));
+      if(e == el.size()) {
         el.push(t);
         any_after_p = any_after_p || r > p;
       }
@@ -415,17 +411,8 @@ private:
       });
     if(!any_after_p) return;
 
-    // The eliminators in the order they were added: an eliminator added when there were j of them
-    // is the j-th survivor, so `added` is a permutation.
     const std::size_t m = el.size();
-    Relative_sites& candidates = g.candidates;
-    candidates.reset(d_, ball_factors_);
-    g.order.resize(m);
-    for(std::size_t e = 0; e < m; ++e) g.order[g.added[e]] = e;
-    for(std::size_t k = 0; k < m; ++k) {
-      el.make_target(g.order[k], g.target);
-      candidates.push(g.target);
-    }
+    const Relative_sites& candidates = el; // in the order of the visit
 
     // the candidates r > p that no later eliminator removes; the largest cut of those that can be
     // decided from the visited sites
@@ -455,20 +442,25 @@ private:
     for(std::size_t e = 0; e < m; ++e) g.is_eliminator[el.site(e)] = 1;
     const double scale = cut > 0 ? double(buckets) / cut : 0.0;
     const auto bucket_of = [&](double s) { return (std::min)(buckets - 1, std::size_t(s * scale)); };
-    const auto is_near = [&](const std::pair<Id, double>& v) { return v.second <= cut && !g.is_eliminator[v.first]; };
+    const auto is_near = [&](const typename Gabriel_scratch::Visited& v) {
+      return v.norm2 <= cut && !g.is_eliminator[v.site];
+    };
     g.bucket.assign(buckets + 1, 0);
     for(const auto& v : g.visited)
-      if(is_near(v)) ++g.bucket[bucket_of(v.second) + 1];
+      if(is_near(v)) ++g.bucket[bucket_of(v.norm2) + 1];
     for(std::size_t b = 0; b < buckets; ++b) g.bucket[b + 1] += g.bucket[b];
     g.sorted.resize(g.bucket[buckets]);
-    for(const auto& v : g.visited)
-      if(is_near(v)) g.sorted[g.bucket[bucket_of(v.second)]++] = v.first;
+    for(std::size_t k = 0; k < g.visited.size(); ++k)
+      if(is_near(g.visited[k])) g.sorted[g.bucket[bucket_of(g.visited[k].norm2)]++] = Id(k);
     for(std::size_t b = buckets; b > 0; --b) g.bucket[b] = g.bucket[b - 1]; // back to the starts
     g.bucket[0] = 0;
     for(std::size_t e = 0; e < m; ++e) g.is_eliminator[el.site(e)] = 0;
-    g.near.reset(d_, ball_factors_);
-    for(const Id v : g.sorted) {
-      g.near.make_target(v, point(v), x, g.target);
+    g.near.reset(d_, ball_factors_, x);
+    for(const Id k : g.sorted) {
+      const auto& v = g.visited[k];
+      // the float vector of the visit, if it kept one, rather than reading the site again
+      if(v.b) Relative_sites::set_target(v.site, v.b, v.norm2, v.l1, point(v.site), x, g.target);
+      else g.near.make_target(v.site, point(v.site), x, g.target);
       g.near.push(g.target);
     }
 

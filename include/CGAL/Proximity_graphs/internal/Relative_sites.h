@@ -45,8 +45,9 @@ struct Ball_filter_factors
 //
 // The question asked of such a set is whether a site v lies inside the ball of diameter pr:
 // (v - p).(v - r) = a.a - a.b < 0 with a = v - p, b = r - p. Answering it for one r against many
-// v is the inner loop of the triangulation-free Gabriel graph, so the vectors are also kept in
-// float, by blocks of `lanes` sites stored coordinate by coordinate: one r is tested against a
+// v is the inner loop of the triangulation-free Gabriel graph, so the vectors are kept in float,
+// by blocks of `lanes` sites stored coordinate by coordinate (in double, w is computed again from
+// the mapped points where needed, exactly as it was at first): one r is tested against a
 // block with `lanes` independent multiply-adds per coordinate, which the compiler turns into SIMD
 // instructions. Only where that float evaluation cannot decide, the double one (and then the
 // caller's exact predicate) is asked.
@@ -56,16 +57,14 @@ public:
   typedef std::uint32_t Id;
   static constexpr std::size_t lanes = 8;
 
-  void reset(int dimension, const Ball_filter_factors& factors)
+  // An empty set of sites seen from the mapped point `origin` (p; it must outlive the set's use).
+  void reset(int dimension, const Ball_filter_factors& factors, const double* origin)
   {
     d_ = dimension;
     f_ = factors;
+    origin_ = origin;
     coordinate_float_ = round_up(f_.coordinate);
-    clear();
-  }
-  void clear()
-  {
-    w_.clear();
+    point_.clear();
     norm2_.clear();
     norm_.clear();
     l1_.clear();
@@ -82,8 +81,8 @@ public:
 
   // One site r seen from p, ready to be tested against a set (first_inside()) or added to it:
   // b = r - p in float, |b|^2, |b| and |b|_1 in double, the last two also rounded up to float,
-  // and where to find b in double: y - x (the mapped site and p), or y itself when x is null. The
-  // double b is read only for the few tests the float filter leaves open and for push().
+  // and where to find b in double: y - x (the mapped site and p), read only for the few tests the
+  // float filter leaves open.
   struct Target
   {
     Id site = 0;
@@ -93,8 +92,6 @@ public:
     float norm_up = 0, l1_up = 0;
     const double* y = nullptr;
     const double* x = nullptr;
-
-    double w(int k) const { return x ? y[k] - x[k] : y[k]; }
   };
 
   // Site s at mapped coordinates y, seen from the mapped point x.
@@ -116,11 +113,11 @@ public:
   {
     t.own.resize(std::size_t(d_));
     for(int k = 0; k < d_; ++k) t.own[std::size_t(k)] = blocks_[float_index(j, k)];
-    set_target(site_[j], t.own.data(), norm2_[j], l1_[j], at(j), nullptr, t);
+    set_target(site_[j], t.own.data(), norm2_[j], l1_[j], point_[j], origin_, t);
   }
 
   // A target from its parts: b in float (kept by the caller), |b|^2 and |b|_1 as make_target()
-  // computes them, y and x as in Target.
+  // computes them, y and x as in Target (both must outlive the target's use).
   static void set_target(Id s, const float* b, double n2, double l, const double* y, const double* x, Target& t)
   {
     t.site = s;
@@ -138,7 +135,7 @@ public:
   void push(const Target& t)
   {
     const std::size_t i = size();
-    for(int k = 0; k < d_; ++k) w_.push_back(t.w(k));
+    point_.push_back(t.y);
     site_.push_back(t.site);
     norm2_.push_back(t.norm2);
     norm_.push_back(t.norm);
@@ -156,21 +153,6 @@ public:
     slope_[i] = round_up((f_.relative + f_.float_relative + std::ldexp(1.0, -23)) * t.norm);
   }
 
-  void swap_entries(std::size_t i, std::size_t j)
-  {
-    if(i == j) return;
-    std::swap_ranges(w_.begin() + std::ptrdiff_t(i * std::size_t(d_)), w_.begin() + std::ptrdiff_t((i + 1) * std::size_t(d_)),
-                     w_.begin() + std::ptrdiff_t(j * std::size_t(d_)));
-    std::swap(site_[i], site_[j]);
-    std::swap(norm2_[i], norm2_[j]);
-    std::swap(norm_[i], norm_[j]);
-    std::swap(l1_[i], l1_[j]);
-    for(int k = 0; k < d_; ++k) std::swap(blocks_[float_index(i, k)], blocks_[float_index(j, k)]);
-    std::swap(norm2f_[i], norm2f_[j]);
-    std::swap(bias_[i], bias_[j]);
-    std::swap(slope_[i], slope_[j]);
-  }
-
   // The sign of (v - p).(v - r) = a.a - a.b, v entry i of this set and r the target, when
   // the double evaluation decides it, else 0. Its error bound:
   //  - each computed coordinate of a and b is within c = 2e + u of the true mapped difference
@@ -186,10 +168,17 @@ public:
   {
     const double nn = norm_[i] * t.norm;
     const double bound = f_.coordinate * (3 * l1_[i] + t.l1) + f_.absolute + f_.relative * (norm2_[i] + nn);
-    const double* a = at(i);
-    double dot = 0;
-    for(int k = 0; k < d_; ++k) dot += a[k] * t.w(k);
-    const double s = norm2_[i] - dot;
+    // a and b as they were computed when v and r were added: the same differences
+    const double* y = point_[i];
+    const double* x = origin_;
+    double s0 = 0, s1 = 0;
+    int k = 0;
+    for(; k + 2 <= d_; k += 2) {
+      s0 += (y[k] - x[k]) * (t.y[k] - t.x[k]);
+      s1 += (y[k + 1] - x[k + 1]) * (t.y[k + 1] - t.x[k + 1]);
+    }
+    if(k < d_) s0 += (y[k] - x[k]) * (t.y[k] - t.x[k]);
+    const double s = norm2_[i] - (s0 + s1);
     return s > bound ? 1 : (s < -bound ? -1 : 0);
   }
 
@@ -209,139 +198,184 @@ public:
   std::size_t first_inside(const Target& t, std::size_t begin, std::size_t end, Undecided&& undecided) const
   {
     if(begin >= end) return end;
-    const float cl = coordinate_float_ * t.l1_up;
-    const std::size_t d = std::size_t(d_);
+    const Screen_input in{t.b, std::size_t(d_), t.norm_up, coordinate_float_ * t.l1_up};
     const std::size_t last_block = (end - 1) / lanes;
-    float dot[group * lanes];
-    // the first block alone: a site found there (the last successful one is put first) saves the rest
+    // the first block alone: a site found there saves the rest
     for(std::size_t block = begin / lanes, count = 1; block <= last_block; block += count, count = group) {
       count = (std::min)(count, last_block + 1 - block);
-      const float* v = blocks_.data() + block * lanes * d;
-      if(count == group) full_group_dot(v, t.b, d, dot);
-      else
-        for(std::size_t c = 0; c < count; ++c) group_dot<1>(v + c * lanes * d, t.b, d, dot + c * lanes);
       const std::size_t first = block * lanes;
-      const std::size_t n = count * lanes;
-      float s[group * lanes], bound[group * lanes];
-      bool any = false;
-      for(std::size_t c = 0; c < count; ++c) any |= margins(first + c * lanes, dot + c * lanes, t.norm_up, cl, s + c * lanes, bound + c * lanes);
-      if(!any) continue;
-      for(std::size_t l = 0; l < n; ++l) {
-        const std::size_t i = first + l;
-        if(i < begin || i >= end || s[l] > bound[l]) continue;
-        if(s[l] < -bound[l] || undecided(i)) return i;
-      }
+      std::uint32_t open = 0;
+      std::uint32_t inside = screen(first, count, in, open);
+      // only the lanes of [begin, end)
+      const std::size_t lo = begin > first ? begin - first : 0, hi = (std::min)(end - first, count * lanes);
+      const std::uint32_t range = (hi >= 32 ? ~std::uint32_t(0) : (std::uint32_t(1) << hi) - 1) & ~((std::uint32_t(1) << lo) - 1);
+      inside &= range;
+      open &= range;
+      if(inside != 0) return first + lowest_bit(inside);
+      for(; open != 0; open &= open - 1)
+        if(undecided(first + lowest_bit(open))) return first + lowest_bit(open);
     }
     return end;
   }
 
-  const double* at(std::size_t i) const { return w_.data() + i * std::size_t(d_); }
 
 private:
-  static constexpr std::size_t group = 4; // blocks tested together
+  static constexpr std::size_t group = 4; // blocks tested together, at most 32 lanes
 
-  // group_dot<group>(), with AVX2 and FMA instructions where the processor has them, whatever the
-  // compiler's target: two to three times faster than the baseline SSE2 of x86-64. The dot products
-  // then have fewer roundings (fused multiply-adds), which the error bound covers.
-  static void full_group_dot(const float* v, const float* b, std::size_t d, float* dot)
+  struct Screen_input
+  {
+    const float* b; // the target's b in float
+    std::size_t d;
+    float target_norm, cl; // |b| rounded up, and the coordinate term of the bound
+  };
+
+  // For the `count` (1 to group) blocks from entry `first` (a multiple of lanes), s = |a|^2 - a.b
+  // with its bound (see first_inside()) for each lane: returns the mask of the lanes (bit
+  // c lanes + l) where s < -bound, v inside for sure, and sets `open` to those where s <= bound,
+  // v maybe inside. The dot products use two sums per lane (even and odd k), whose additions
+  // overlap; the error bound holds for any order.
+  std::uint32_t screen(std::size_t first, std::size_t count, const Screen_input& in, std::uint32_t& open) const
   {
 #if CGAL_PROXIMITY_GRAPHS_X86_DISPATCH
+    // AVX2 and FMA where the processor has them, whatever the compiler's target: two to three
+    // times faster than the baseline SSE2 of x86-64. Fused multiply-adds round less, which the
+    // bound covers.
     static const bool fast = [] {
       __builtin_cpu_init();
       return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     }();
     if(fast) {
-      group_dot_avx2(v, b, d, dot);
-      return;
+      switch(count) {
+        case 1: return screen_avx2<1>(first, in, open);
+        case 2: return screen_avx2<2>(first, in, open);
+        case 3: return screen_avx2<3>(first, in, open);
+        default: return screen_avx2<4>(first, in, open);
+      }
     }
 #endif
-    group_dot<group>(v, b, d, dot);
+    std::uint32_t inside = 0;
+    open = 0;
+    for(std::size_t c = 0; c < count; ++c) {
+      std::uint32_t o = 0;
+      inside |= screen_block(first + c * lanes, in, o) << (c * lanes);
+      open |= o << (c * lanes);
+    }
+    return inside;
   }
 
 #if CGAL_PROXIMITY_GRAPHS_X86_DISPATCH
-  __attribute__((target("avx2,fma"))) static void group_dot_avx2(const float* v, const float* b, std::size_t d, float* dot)
+  template <std::size_t B>
+  __attribute__((target("avx2,fma"))) std::uint32_t screen_avx2(std::size_t first, const Screen_input& in,
+                                                                std::uint32_t& open) const
   {
-    static_assert(lanes == 8 && group == 4, "one 8-float register per block");
-    const std::size_t stride = lanes * d;
-    __m256 a0 = _mm256_setzero_ps(), a1 = _mm256_setzero_ps(), a2 = _mm256_setzero_ps(), a3 = _mm256_setzero_ps();
-    for(std::size_t k = 0; k < d; ++k) {
-      const __m256 bk = _mm256_set1_ps(b[k]);
-      const float* row = v + k * lanes;
-      a0 = _mm256_fmadd_ps(_mm256_loadu_ps(row), bk, a0);
-      a1 = _mm256_fmadd_ps(_mm256_loadu_ps(row + stride), bk, a1);
-      a2 = _mm256_fmadd_ps(_mm256_loadu_ps(row + 2 * stride), bk, a2);
-      a3 = _mm256_fmadd_ps(_mm256_loadu_ps(row + 3 * stride), bk, a3);
+    static_assert(lanes == 8, "one 8-float register per block");
+    const std::size_t stride = lanes * in.d;
+    const float* v = blocks_.data() + (first / lanes) * stride;
+    __m256 even[B], odd[B];
+    for(std::size_t c = 0; c < B; ++c) even[c] = odd[c] = _mm256_setzero_ps();
+    std::size_t k = 0;
+    for(; k + 2 <= in.d; k += 2) {
+      const __m256 b0 = _mm256_set1_ps(in.b[k]), b1 = _mm256_set1_ps(in.b[k + 1]);
+      for(std::size_t c = 0; c < B; ++c) {
+        even[c] = _mm256_fmadd_ps(_mm256_loadu_ps(v + c * stride + k * lanes), b0, even[c]);
+        odd[c] = _mm256_fmadd_ps(_mm256_loadu_ps(v + c * stride + (k + 1) * lanes), b1, odd[c]);
+      }
     }
-    _mm256_storeu_ps(dot, a0);
-    _mm256_storeu_ps(dot + lanes, a1);
-    _mm256_storeu_ps(dot + 2 * lanes, a2);
-    _mm256_storeu_ps(dot + 3 * lanes, a3);
+    if(k < in.d) {
+      const __m256 b0 = _mm256_set1_ps(in.b[k]);
+      for(std::size_t c = 0; c < B; ++c) even[c] = _mm256_fmadd_ps(_mm256_loadu_ps(v + c * stride + k * lanes), b0, even[c]);
+    }
+    const __m256 tn = _mm256_set1_ps(in.target_norm), cl = _mm256_set1_ps(in.cl), widen = _mm256_set1_ps(1.001f);
+    std::uint32_t inside = 0;
+    open = 0;
+    for(std::size_t c = 0; c < B; ++c) {
+      const std::size_t i = first + c * lanes;
+      const __m256 sc = _mm256_sub_ps(_mm256_loadu_ps(norm2f_.data() + i), _mm256_add_ps(even[c], odd[c]));
+      const __m256 bc = _mm256_mul_ps(
+          _mm256_add_ps(_mm256_fmadd_ps(_mm256_loadu_ps(slope_.data() + i), tn, _mm256_loadu_ps(bias_.data() + i)), cl), widen);
+      open |= std::uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(sc, bc, _CMP_LE_OQ))) << (c * lanes);
+      const __m256 below = _mm256_sub_ps(_mm256_setzero_ps(), bc);
+      inside |= std::uint32_t(_mm256_movemask_ps(_mm256_cmp_ps(sc, below, _CMP_LT_OQ))) << (c * lanes);
+    }
+    return inside;
   }
 #endif
 
-  // dot[c lanes + l] = sum over k of v[c lanes d + k lanes + l] b[k], for the B consecutive blocks
-  // at v: B independent sums per lane, so that their additions overlap instead of waiting for
-  // each other.
-  template <std::size_t B>
-  static void group_dot(const float* v, const float* b, std::size_t d, float* dot)
+  // screen() for the one block from entry `first`, without AVX2.
+  std::uint32_t screen_block(std::size_t first, const Screen_input& in, std::uint32_t& open) const
   {
+    const float* v = blocks_.data() + (first / lanes) * lanes * in.d;
+    std::uint32_t inside = 0;
+    open = 0;
 #if defined(__GNUC__)
     // Vectors of four lanes, the width of the baseline x86-64 and ARM registers, so that the
-    // compiler neither vectorizes over k (then it shuffles each block and sums lanes one by one)
-    // nor spills wider vectors. Loads through memcpy: no alignment is assumed.
-    typedef float Quad __attribute__((vector_size(4 * sizeof(float))));
-    constexpr std::size_t q = lanes / 4;
-    Quad acc[B * q] = {};
-    for(std::size_t k = 0; k < d; ++k) {
-      const Quad bk = {b[k], b[k], b[k], b[k]};
-      for(std::size_t c = 0; c < B; ++c)
-        for(std::size_t h = 0; h < q; ++h) {
-          Quad row;
-          std::memcpy(&row, v + c * lanes * d + k * lanes + h * 4, sizeof(Quad));
-          acc[c * q + h] += row * bk;
-        }
-    }
-    std::memcpy(dot, acc, sizeof(acc));
-#else
-    for(std::size_t c = 0; c < B; ++c)
-      for(std::size_t l = 0; l < lanes; ++l) {
-        float sum = 0;
-        for(std::size_t k = 0; k < d; ++k) sum += v[c * lanes * d + k * lanes + l] * b[k];
-        dot[c * lanes + l] = sum;
-      }
-#endif
-  }
-
-  // For the block of entries [first, first + lanes): s = |a|^2 - a.b and its bound, from the dot
-  // products; whether any entry may be inside (s <= bound). A fixed number of lanes: one loop
-  // the compiler vectorizes.
-  bool margins(std::size_t first, const float* dot, float target_norm, float cl, float* s, float* bound) const
-  {
-#if defined(__GNUC__)
+    // compiler neither vectorizes over k (it then shuffles each block and sums lanes one by one)
+    // nor spills wider vectors. Loads and stores through memcpy: no alignment is assumed.
     typedef float Quad __attribute__((vector_size(4 * sizeof(float))));
     typedef int Mask __attribute__((vector_size(4 * sizeof(int))));
-    const Quad tn = {target_norm, target_norm, target_norm, target_norm}, c = {cl, cl, cl, cl};
-    Mask any = {};
-    for(std::size_t h = 0; h < lanes; h += 4) {
-      Quad n2, dt, bias, slope;
-      std::memcpy(&n2, norm2f_.data() + first + h, sizeof(Quad));
-      std::memcpy(&dt, dot + h, sizeof(Quad));
-      std::memcpy(&bias, bias_.data() + first + h, sizeof(Quad));
-      std::memcpy(&slope, slope_.data() + first + h, sizeof(Quad));
-      const Quad sq = n2 - dt, bq = (bias + slope * tn + c) * 1.001f;
-      any |= sq <= bq;
-      std::memcpy(s + h, &sq, sizeof(Quad));
-      std::memcpy(bound + h, &bq, sizeof(Quad));
+    constexpr std::size_t q = lanes / 4;
+    Quad even[q] = {}, odd[q] = {};
+    std::size_t k = 0;
+    for(; k + 2 <= in.d; k += 2) {
+      const Quad b0 = {in.b[k], in.b[k], in.b[k], in.b[k]}, b1 = {in.b[k + 1], in.b[k + 1], in.b[k + 1], in.b[k + 1]};
+      for(std::size_t h = 0; h < q; ++h) {
+        Quad r0, r1;
+        std::memcpy(&r0, v + k * lanes + h * 4, sizeof(Quad));
+        std::memcpy(&r1, v + (k + 1) * lanes + h * 4, sizeof(Quad));
+        even[h] += r0 * b0;
+        odd[h] += r1 * b1;
+      }
     }
-    return (any[0] | any[1] | any[2] | any[3]) != 0;
+    if(k < in.d) {
+      const Quad b0 = {in.b[k], in.b[k], in.b[k], in.b[k]};
+      for(std::size_t h = 0; h < q; ++h) {
+        Quad r0;
+        std::memcpy(&r0, v + k * lanes + h * 4, sizeof(Quad));
+        even[h] += r0 * b0;
+      }
+    }
+    const Quad tn = {in.target_norm, in.target_norm, in.target_norm, in.target_norm}, cl = {in.cl, in.cl, in.cl, in.cl};
+    for(std::size_t h = 0; h < q; ++h) {
+      Quad n2, bias, slope;
+      std::memcpy(&n2, norm2f_.data() + first + h * 4, sizeof(Quad));
+      std::memcpy(&bias, bias_.data() + first + h * 4, sizeof(Quad));
+      std::memcpy(&slope, slope_.data() + first + h * 4, sizeof(Quad));
+      const Quad sq = n2 - (even[h] + odd[h]), bq = (bias + slope * tn + cl) * 1.001f;
+      const Mask m = sq <= bq, in_m = sq < -bq;
+      for(std::size_t l = 0; l < 4; ++l) {
+        open |= std::uint32_t(m[l] != 0) << (h * 4 + l);
+        inside |= std::uint32_t(in_m[l] != 0) << (h * 4 + l);
+      }
+    }
 #else
-    bool any = false;
     for(std::size_t l = 0; l < lanes; ++l) {
-      s[l] = norm2f_[first + l] - dot[l];
-      bound[l] = (bias_[first + l] + slope_[first + l] * target_norm + cl) * 1.001f;
-      any = any || s[l] <= bound[l];
+      float even = 0, odd = 0;
+      std::size_t k = 0;
+      for(; k + 2 <= in.d; k += 2) {
+        even += v[k * lanes + l] * in.b[k];
+        odd += v[(k + 1) * lanes + l] * in.b[k + 1];
+      }
+      if(k < in.d) even += v[k * lanes + l] * in.b[k];
+      const float sl = norm2f_[first + l] - (even + odd);
+      const float bl = (bias_[first + l] + slope_[first + l] * in.target_norm + in.cl) * 1.001f;
+      open |= std::uint32_t(sl <= bl) << l;
+      inside |= std::uint32_t(sl < -bl) << l;
     }
-    return any;
+#endif
+    return inside;
+  }
+
+  static std::size_t lowest_bit(std::uint32_t m)
+  {
+#if defined(__GNUC__)
+    return std::size_t(__builtin_ctz(m));
+#else
+    std::size_t l = 0;
+    while(!(m & 1)) {
+      m >>= 1;
+      ++l;
+    }
+    return l;
 #endif
   }
 
@@ -350,18 +384,13 @@ private:
     return (i / lanes) * lanes * std::size_t(d_) + std::size_t(k) * lanes + i % lanes;
   }
 
-  // The least float >= x, for x >= 0 finite and below the largest float: one step up by the
-  // bit pattern when the conversion rounded down.
+  // A float >= x, for x >= 0 finite and below the largest float, without a branch: the relative
+  // widening covers the rounding of a normal float (2^-24), the absolute term that of a subnormal
+  // one (2^-150 at most). Used for terms of error bounds, where a little more only costs more
+  // undecided tests.
   static float round_up(double x)
   {
-    float f = float(x);
-    if(double(f) < x) {
-      std::uint32_t bits;
-      std::memcpy(&bits, &f, sizeof f);
-      ++bits;
-      std::memcpy(&f, &bits, sizeof f);
-    }
-    return f;
+    return float(x * (1 + std::ldexp(1.0, -20))) + 1e-37f;
   }
 
   // A free lane of the last block: never inside (|a|^2 far above any dot product of the data,
@@ -376,7 +405,9 @@ private:
   int d_ = 0;
   Ball_filter_factors f_;
   float coordinate_float_ = 0;
-  std::vector<double> w_, norm2_, norm_, l1_;
+  const double* origin_ = nullptr;
+  std::vector<const double*> point_; // the mapped sites: w = point - origin
+  std::vector<double> norm2_, norm_, l1_;
   std::vector<Id> site_;
   // the float data: entry i, coordinate k at float_index(i, k); the per-entry parts of the bound
   std::vector<float> blocks_, norm2f_, bias_, slope_;
