@@ -156,7 +156,8 @@ private:
     return s == NEGATIVE || (s == ZERO && policy == Neighborhood::closed);
   }
 
-  // The first entry of `vv` in [begin, end) that removes the edge pr, r the target, or end.
+  // An entry of `vv` in [begin, end) that removes the edge pr, r the target, or end (see
+  // Relative_sites::first_inside()).
   std::size_t first_killer(std::size_t p, const Relative_sites& vv, std::size_t begin, std::size_t end,
                            const Relative_sites::Target& r, Neighborhood policy) const
   {

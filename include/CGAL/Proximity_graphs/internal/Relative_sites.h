@@ -182,18 +182,18 @@ public:
     return s > bound ? 1 : (s < -bound ? -1 : 0);
   }
 
-  // The first entry i in [begin, end) whose site v removes the edge pr, r the target (seen from
-  // the same p), or `end`. Whether v lies
-  // strictly inside the ball of diameter pr is decided in float where the bound allows; the
-  // other entries are given to `undecided(i)`, in order, which answers whether v removes pr
-  // under the caller's policy (with ball_sign() and the exact predicate).
+  // An entry i in [begin, end) whose site v removes the edge pr, r the target (seen from the
+  // same p), or `end` if there is none: one that the float filter finds strictly inside the ball
+  // of diameter pr, else the first undecided one for which `undecided(i)` says yes (it answers
+  // under the caller's policy, with ball_sign() and the exact predicate). Blocks are screened in
+  // order, so an entry of an earlier block is preferred.
   //
   // The float bound adds to that of ball_sign() the float dot product ((d + 4) 2^-24 |a| |b| for
   // the conversions, products and sums in any order, and d 2^-120 for what underflows), the
-  // rounding of |a|^2 to float and of the difference (2^-22 |a|^2 + 2^-23 |a| |b|, counting two
-  // units per rounding so that any rounding mode is covered), and the evaluation of the bound
-  // itself in float, three roundings of positive terms, which the factor 1.001 covers. The
-  // per-entry parts of the bound are rounded up to float once, when the entry is added.
+  // rounding of |a|^2 to float and of the difference (2^-22 |a|^2 + 2^-23 |a| |b|, twice the
+  // rounding errors), and the evaluation of the bound itself in float, three roundings of
+  // positive terms, which the factor 1.001 covers. The per-entry parts of the bound, |b| and
+  // |b|_1 are rounded up to float once (round_up()).
   template <class Undecided>
   std::size_t first_inside(const Target& t, std::size_t begin, std::size_t end, Undecided&& undecided) const
   {
