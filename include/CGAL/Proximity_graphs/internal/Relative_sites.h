@@ -149,8 +149,9 @@ public:
     }
     for(int k = 0; k < d_; ++k) blocks_[float_index(i, k)] = t.b[std::size_t(k)];
     norm2f_[i] = float(t.norm2);
-    bias_[i] = round_up(f_.coordinate * 3 * t.l1 + f_.absolute + f_.float_absolute + (f_.relative + std::ldexp(1.0, -22)) * t.norm2);
-    slope_[i] = round_up((f_.relative + f_.float_relative + std::ldexp(1.0, -23)) * t.norm);
+    constexpr double u22 = 1.0 / (1 << 22), u23 = 1.0 / (1 << 23);
+    bias_[i] = round_up(f_.coordinate * 3 * t.l1 + f_.absolute + f_.float_absolute + (f_.relative + u22) * t.norm2);
+    slope_[i] = round_up((f_.relative + f_.float_relative + u23) * t.norm);
   }
 
   // The sign of (v - p).(v - r) = a.a - a.b, v entry i of this set and r the target, when
@@ -390,7 +391,8 @@ private:
   // undecided tests.
   static float round_up(double x)
   {
-    return float(x * (1 + std::ldexp(1.0, -20))) + 1e-37f;
+    constexpr double widen = 1 + 1.0 / (1 << 20);
+    return float(x * widen) + 1e-37f;
   }
 
   // A free lane of the last block: never inside (|a|^2 far above any dot product of the data,
