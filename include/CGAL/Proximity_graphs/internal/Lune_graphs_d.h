@@ -249,8 +249,8 @@ private:
   };
 
   // The bucket of visit_by_distance() of a squared distance s (sites are visited by increasing
-  // bucket); the bucket of the squared distances computed by Relative_sites::make_target(), which
-  // sums as frame_.squared_distance() does.
+  // bucket); Relative_sites::make_target() computes the same squared distances
+  // (squared_distance_of(), as frame_.squared_distance()).
   static std::size_t visit_bucket(const Gabriel_scratch& g, double s)
   {
     return (std::min)(visit_buckets - 1, std::size_t(s * g.visit_scale));
@@ -269,7 +269,7 @@ private:
     g.distance.resize(n);
     double largest = 0;
     for(std::size_t r = 0; r < n; ++r) {
-      g.distance[r] = frame_.squared_distance(point(r), x); // as Relative_sites::make_target()
+      g.distance[r] = frame_.squared_distance(point(r), x); // squared_distance_of(), as make_target()
       largest = (std::max)(largest, g.distance[r]);
     }
     g.visit_scale = largest > 0 ? double(nb) / largest : 0.0;
@@ -281,16 +281,8 @@ private:
     g.l1.resize(n);
     for(std::size_t r = 0; r < n; ++r) {
       const std::size_t slot = g.count[visit_bucket(g, g.distance[r])]++;
-      const double* y = point(r);
-      float* b = g.relative.data() + slot * d;
-      double l = 0;
-      for(std::size_t k = 0; k < d; ++k) {
-        const double c = y[k] - x[k];
-        b[k] = float(c);
-        l += std::abs(c);
-      }
+      g.l1[slot] = Relative_sites::float_difference(point(r), x, d_, g.relative.data() + slot * d);
       g.by_distance[slot] = Id(r);
-      g.l1[slot] = l;
     }
     for(std::size_t slot = 0; slot < n; ++slot) {
       const Id r = g.by_distance[slot];

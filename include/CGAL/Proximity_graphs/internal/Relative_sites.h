@@ -8,13 +8,13 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_RELATIVE_SITES_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_RELATIVE_SITES_H
 
+#include <CGAL/Proximity_graphs/internal/Approximate_frame.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <limits>
-#include <utility>
 #include <vector>
 
 // On x86 with GCC or Clang, the float filter's inner loop has an AVX2 version chosen at run time.
@@ -98,14 +98,21 @@ public:
   void make_target(Id s, const double* y, const double* x, Target& t) const
   {
     t.own.resize(std::size_t(d_));
-    double n2 = 0, l = 0;
-    for(int k = 0; k < d_; ++k) {
+    const double l = float_difference(y, x, d_, t.own.data());
+    set_target(s, t.own.data(), squared_distance_of(y, x, d_), l, y, x, t);
+  }
+
+  // b = y - x in float, d coordinates; returns |y - x|_1. With squared_distance_of(y, x, d), the
+  // parts of a target that set_target() takes.
+  static double float_difference(const double* y, const double* x, int d, float* b)
+  {
+    double l = 0;
+    for(int k = 0; k < d; ++k) {
       const double c = y[k] - x[k];
-      t.own[std::size_t(k)] = float(c);
-      n2 += c * c;
+      b[k] = float(c);
       l += std::abs(c);
     }
-    set_target(s, t.own.data(), n2, l, y, x, t);
+    return l;
   }
 
   // Entry j as a target.
@@ -117,7 +124,8 @@ public:
   }
 
   // A target from its parts: b in float (kept by the caller), |b|^2 and |b|_1 as make_target()
-  // computes them, y and x as in Target (both must outlive the target's use).
+  // computes them (float_difference(), squared_distance_of()), y and x as in Target (both must
+  // outlive the target's use).
   static void set_target(Id s, const float* b, double n2, double l, const double* y, const double* x, Target& t)
   {
     t.site = s;
