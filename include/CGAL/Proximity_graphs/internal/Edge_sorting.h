@@ -9,10 +9,13 @@
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_EDGE_SORTING_H
 
 #include <CGAL/Proximity_graphs/Edge_list.h>
+#include <CGAL/Proximity_graphs/internal/Huge_pages.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -30,31 +33,56 @@ void for_each_local_edge(const std::vector<std::vector<std::pair<Id, Id>>>& chun
 {
   for(const auto& chunk : chunks) for_each_local_edge(chunk, f);
 }
+template <class Id>
+std::size_t number_of_local_edges(const std::vector<std::pair<Id, Id>>& edges)
+{
+  return edges.size();
+}
+template <class Id>
+std::size_t number_of_local_edges(const std::vector<std::vector<std::pair<Id, Id>>>& chunks)
+{
+  std::size_t m = 0;
+  for(const auto& chunk : chunks) m += chunk.size();
+  return m;
+}
 
 // Maps edges between internal ids to input indices (`input_index[id]`) and sorts them: a bucket
 // pass on the smaller endpoint, then a sort of each short bucket. Linear apart from the buckets.
-// `local` is a vector of edges or a vector of such vectors.
+// `local` is a vector of edges or a vector of such vectors. `Count` holds bucket offsets.
+template <class ConcurrencyTag, class Count, class Local>
+std::vector<Edge> sorted_input_edges_with(const Local& local, const std::vector<std::size_t>& input_index, std::size_t n)
+{
+  // end[i]: first the size of bucket i - 1, then (prefix sums) where bucket i begins; each placed
+  // edge advances it, so that at the end bucket i is [end[i - 1], end[i]) with end[-1] = 0.
+  std::vector<Count> end;
+  reserve_on_huge_pages(end, n + 1);
+  end.assign(n + 1, 0);
+  Count* const bucket = end.data() + 1;
+  for_each_local_edge(local, [&](std::size_t a, std::size_t b) { ++bucket[(std::min)(input_index[a], input_index[b])]; });
+  for(std::size_t i = 0; i < n; ++i) end[i + 1] += end[i];
+  std::vector<Edge> edges;
+  reserve_on_huge_pages(edges, end[n]);
+  edges.resize(end[n]);
+  for_each_local_edge(local, [&](std::size_t a, std::size_t b) {
+    const std::size_t i = input_index[a], j = input_index[b];
+    edges[end[(std::min)(i, j)]++] = Edge((std::min)(i, j), (std::max)(i, j));
+  });
+  for_each_chunk<ConcurrencyTag>(n, [&](std::size_t first, std::size_t last) {
+    for(std::size_t i = first; i < last; ++i)
+      std::sort(edges.begin() + std::ptrdiff_t(i == 0 ? 0 : end[i - 1]), edges.begin() + std::ptrdiff_t(end[i]));
+  });
+  return edges;
+}
+
 template <class ConcurrencyTag, class Local>
 std::vector<Edge> sorted_input_edges(const Local& local, const std::vector<std::size_t>& input_index)
 {
   std::size_t n = 0;
   for(std::size_t i : input_index) n = (std::max)(n, i + 1);
-  std::vector<std::size_t> start(n + 1, 0);
-  for_each_local_edge(local, [&](std::size_t a, std::size_t b) { ++start[(std::min)(input_index[a], input_index[b]) + 1]; });
-  for(std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<Edge> edges(start[n]);
-  {
-    std::vector<std::size_t> cursor(start.begin(), start.end() - 1);
-    for_each_local_edge(local, [&](std::size_t a, std::size_t b) {
-      const std::size_t i = input_index[a], j = input_index[b];
-      edges[cursor[(std::min)(i, j)]++] = Edge((std::min)(i, j), (std::max)(i, j));
-    });
-  }
-  for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end; ++i)
-      std::sort(edges.begin() + std::ptrdiff_t(start[i]), edges.begin() + std::ptrdiff_t(start[i + 1]));
-  });
-  return edges;
+  // 32-bit offsets when they fit: half the memory for the two offset arrays
+  if(number_of_local_edges(local) <= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+    return sorted_input_edges_with<ConcurrencyTag, std::uint32_t>(local, input_index, n);
+  return sorted_input_edges_with<ConcurrencyTag, std::size_t>(local, input_index, n);
 }
 
 } // namespace internal

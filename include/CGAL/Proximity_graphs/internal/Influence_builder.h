@@ -13,6 +13,7 @@
 #include <CGAL/Proximity_graphs/internal/Approximate_frame.h>
 #include <CGAL/Proximity_graphs/internal/Edge_sorting.h>
 #include <CGAL/Proximity_graphs/internal/Exact_coordinates.h>
+#include <CGAL/Proximity_graphs/internal/Huge_pages.h>
 #include <CGAL/Proximity_graphs/internal/Point_grid.h>
 #include <CGAL/Proximity_graphs/internal/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
@@ -180,6 +181,7 @@ public:
       tree_ = std::make_unique<Point_kd_tree>(d_, mapped, ids);
     }
     const std::vector<Id>& order = grid_ ? grid_->order() : tree_->order();
+    reserve_on_huge_pages(input_index_, m);
     input_index_.resize(m);
     for(std::size_t j = 0; j < m; ++j) input_index_[j] = site_input[order[j]];
     exact_ = Exact_by_position<FT>{&exact, &input_index_};
@@ -235,31 +237,8 @@ public:
       if(edge) out.emplace_back(Id(p), Id(q));
     };
     if(grid_ && grid_->side() >= std::sqrt(bound)) {
-      // Cells at least as wide as the ball: the pairs are in a cell or in two neighbouring cells;
-      // each cell is paired with itself and with the neighbours that follow it in cell order.
-      const Point_grid& g = *grid_;
-      const std::array<int, 3> dims = g.dims();
-      return collect_edges(g.number_of_cells(), [&](std::size_t ci, std::vector<Local_edge>& out) {
-        if(g.cell_size(ci) == 0) return;
-        const std::array<int, 3> c = g.cell_coordinates(ci);
-        std::array<int, 3> o;
-        for(o[2] = (d_ > 2 ? -1 : 0); o[2] <= (d_ > 2 ? 1 : 0); ++o[2])
-          for(o[1] = -1; o[1] <= 1; ++o[1])
-            for(o[0] = -1; o[0] <= 1; ++o[0]) {
-              std::array<int, 3> n = {c[0] + o[0], c[1] + o[1], c[2] + o[2]};
-              bool inside = true;
-              for(int k = 0; k < 3; ++k) inside = inside && n[std::size_t(k)] >= 0 && n[std::size_t(k)] < dims[std::size_t(k)];
-              if(!inside) continue;
-              const std::size_t ni = g.cell_index(n);
-              if(ni < ci) continue; // that pair of cells is handled from the other one
-              g.for_each_in_cell(ci, [&](std::size_t p) {
-                g.for_each_in_cell(ni, [&](std::size_t q) {
-                  if(ni == ci && q <= p) return;
-                  test(p, q, frame_.squared_distance(point(p), point(q)), out);
-                });
-              });
-            }
-      });
+      if(d_ == 2) return disk_edges_on_grid<2>(bound, test);
+      return disk_edges_on_grid<3>(bound, test);
     }
     return collect_edges(size(), [&](std::size_t p, std::vector<Local_edge>& out) {
       for_each_in_ball(point(p), bound, [&](std::size_t q, double s) {
@@ -273,6 +252,43 @@ public:
   {
     if(grid_) grid_->for_each_in_ball(x, bound, f);
     else tree_->for_each_in_ball(x, bound, f);
+  }
+
+  // Cells at least as wide as the ball: every pair is in one cell or in two neighbouring cells.
+  // Each cell is paired with itself and with the neighbours that follow it in cell order: the next
+  // cell of its row, then the rows (y+1, z) and, in 3D, (y-1..y+1, z+1), three cells each. A row is
+  // contiguous in the grid's point order, so these are five ranges of positions, all after the cell.
+  template <int D, class Test>
+  Edge_chunks disk_edges_on_grid(double bound, const Test& test) const
+  {
+    const Point_grid& g = *grid_;
+    const std::array<int, 3> dims = g.dims();
+    return collect_edges(g.number_of_cells(), [&](std::size_t ci, std::vector<Local_edge>& out) {
+      if(g.cell_size(ci) == 0) return;
+      const std::array<int, 3> c = g.cell_coordinates(ci);
+      const int x0 = (std::max)(0, c[0] - 1), x1 = (std::min)(dims[0] - 1, c[0] + 1);
+      const std::pair<Id, Id> own = g.row_range(c[0], x1, c[1], c[2]); // this cell and the next one
+      std::array<std::pair<Id, Id>, 4> rows;
+      std::size_t count = 0;
+      const int shifts[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+      for(int r = 0; r < (D > 2 ? 4 : 1); ++r) {
+        const int y = c[1] + shifts[r][0], z = c[2] + shifts[r][1];
+        if(y >= 0 && y < dims[1] && z < dims[2]) rows[count++] = g.row_range(x0, x1, y, z);
+      }
+      const Id end_of_cell = own.first + Id(g.cell_size(ci));
+      const double* const points = g.points().data(); // loaded once: `out` may alias it for the compiler
+      for(Id p = own.first; p < end_of_cell; ++p) {
+        const double* x = points + std::size_t(p) * D;
+        const auto scan = [&](Id begin, Id end) {
+          for(Id q = begin; q < end; ++q) {
+            const double s = squared_distance_of(x, points + std::size_t(q) * D, D); // as frame_.squared_distance()
+            if(s <= bound) test(p, q, s, out);
+          }
+        };
+        scan(p + 1, own.second);
+        for(std::size_t r = 0; r < count; ++r) scan(rows[r].first, rows[r].second);
+      }
+    });
   }
 
 private:
@@ -321,17 +337,28 @@ private:
   }
 
   // Runs `f(item, out)` over items [0, count) in chunks of consecutive items (in parallel when
-  // asked), each chunk writing its own edge vector: the result, in item order, does not depend on
-  // the split, and no large vector is ever regrown and copied.
+  // asked). A run of chunks done by one thread writes into the vector of its first chunk, the
+  // others stay empty: the concatenation of all, in item order, does not depend on the split.
+  // After the first chunk of a run, its vector is reserved, on advised huge pages, for 1.5 times
+  // what the run would produce at that chunk's rate: reserved pages that are never written cost no
+  // memory, while regrowing would write everything twice. It doubles if that was too little.
   template <class F>
   Edge_chunks collect_edges(std::size_t count, const F& f) const
   {
     const std::size_t chunk = 4096;
     Edge_chunks parts((count + chunk - 1) / chunk);
     for_each_chunk<ConcurrencyTag>(parts.size(), [&](std::size_t begin, std::size_t end) {
-      for(std::size_t c = begin; c < end; ++c)
-        for(std::size_t i = c * chunk; i < (std::min)(count, (c + 1) * chunk); ++i) f(i, parts[c]);
-    });
+      std::vector<Local_edge>& out = parts[begin];
+      for(std::size_t c = begin; c < end; ++c) {
+        if(c == begin + 1) {
+          const double estimate = 1.5 * double(out.size()) * double(end - begin) + 4096;
+          reserve_on_huge_pages(out, std::size_t((std::min)(estimate, double(std::size_t(1) << 26))));
+        } else if(c > begin && out.size() + 4096 > out.capacity()) {
+          reserve_on_huge_pages(out, 2 * out.capacity());
+        }
+        for(std::size_t i = c * chunk; i < (std::min)(count, (c + 1) * chunk); ++i) f(i, out);
+      }
+    }, 1);
     return parts;
   }
 

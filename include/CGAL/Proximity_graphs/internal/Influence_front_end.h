@@ -17,6 +17,7 @@
 #include <CGAL/Proximity_graphs/internal/Approximate_frame.h>
 #include <CGAL/Proximity_graphs/internal/Edge_sorting.h>
 #include <CGAL/Proximity_graphs/internal/Exact_coordinates.h>
+#include <CGAL/Proximity_graphs/internal/Huge_pages.h>
 #include <CGAL/Proximity_graphs/internal/Influence_builder.h>
 #include <CGAL/Proximity_graphs/internal/Point_dimension.h>
 
@@ -81,18 +82,22 @@ struct Input_sites
 // Groups exactly coincident points: `group[i]` receives the lowest index of the points equal to i.
 // Double coordinates are hashed on their bits (with -0 = +0); exact ones are sorted exactly.
 template <class FT>
-std::vector<std::size_t> coincident_groups(const Exact_coordinates<FT>& c)
+std::vector<std::uint32_t> coincident_groups(const Exact_coordinates<FT>& c)
 {
-  const std::size_t n = c.size();
+  const std::size_t n = c.size(); // less than 2^32, checked by the caller
   const int d = c.dimension();
-  std::vector<std::size_t> group(n);
-  std::iota(group.begin(), group.end(), std::size_t(0));
+  std::vector<std::uint32_t> group;
+  reserve_on_huge_pages(group, n);
+  group.resize(n);
+  std::iota(group.begin(), group.end(), std::uint32_t(0));
   if constexpr(std::is_same<FT, double>::value) {
     std::size_t buckets = 16;
     while(buckets < 2 * n) buckets *= 2;
     const std::uint32_t empty = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> table(buckets, empty);
-    for(std::size_t i = 0; i < n; ++i) {
+    std::vector<std::uint32_t> table;
+    reserve_on_huge_pages(table, buckets);
+    table.assign(buckets, empty);
+    const auto slot_of = [&](std::size_t i) {
       std::uint64_t h = 0x9E3779B97F4A7C15ull;
       for(int k = 0; k < d; ++k) {
         const double x = c.coordinate(i, k) + 0.0; // -0 becomes +0
@@ -101,13 +106,28 @@ std::vector<std::size_t> coincident_groups(const Exact_coordinates<FT>& c)
         h = (h ^ bits) * 0xFF51AFD7ED558CCDull;
         h ^= h >> 32;
       }
-      for(std::size_t b = std::size_t(h) & (buckets - 1);; b = (b + 1) & (buckets - 1)) {
-        if(table[b] == empty) { table[b] = std::uint32_t(i); break; }
-        if(c.equal(table[b], i)) { group[i] = table[b]; break; }
+      return std::size_t(h) & (buckets - 1);
+    };
+    // The slots of a batch of points are computed and fetched from memory ahead of their probes,
+    // so that the cache misses of a large table overlap.
+    constexpr std::size_t batch = 16;
+    std::size_t slots[batch];
+    for(std::size_t first = 0; first < n; first += batch) {
+      const std::size_t last = (std::min)(n, first + batch);
+      for(std::size_t i = first; i < last; ++i) {
+        slots[i - first] = slot_of(i);
+#if defined(__GNUC__)
+        __builtin_prefetch(table.data() + slots[i - first]);
+#endif
       }
+      for(std::size_t i = first; i < last; ++i)
+        for(std::size_t b = slots[i - first];; b = (b + 1) & (buckets - 1)) {
+          if(table[b] == empty) { table[b] = std::uint32_t(i); break; }
+          if(c.equal(table[b], i)) { group[i] = table[b]; break; }
+        }
     }
   } else {
-    std::vector<std::size_t> order(group);
+    std::vector<std::size_t> order(group.begin(), group.end());
     const auto less = [&](std::size_t a, std::size_t b) {
       for(int k = 0; k < d; ++k) {
         const Comparison_result r = CGAL::compare(c.coordinate(a, k), c.coordinate(b, k));
@@ -136,7 +156,7 @@ Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(c
   if(count >= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
     throw Invalid_input("too many points: at most 2^32 - 1 are supported");
   for(const auto& value : range) {
-    if(i == 0) coordinates.reserve(count * std::size_t(Helper::dimension(get(point_map, value))));
+    if(i == 0) reserve_on_huge_pages(coordinates, count * std::size_t(Helper::dimension(get(point_map, value))));
     const auto& p = get(point_map, value);
     const int d = Helper::dimension(p);
     if(i == 0) s.d = d;
@@ -152,11 +172,12 @@ Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(c
   }
   s.number_of_points = i;
   s.exact = Exact_coordinates<FT>(s.d, std::move(coordinates));
-  const std::vector<std::size_t> group = coincident_groups(s.exact);
+  const std::vector<std::uint32_t> group = coincident_groups(s.exact);
 
   const Duplicates_policy policy =
     parameters::choose_parameter(parameters::get_parameter(np, internal_np::duplicates_policy), Duplicates_policy::merge);
   std::vector<std::size_t> representatives;
+  reserve_on_huge_pages(representatives, s.number_of_points);
   std::vector<std::uint32_t> slot; // representative -> its duplicate group + 1 (0: none yet)
   for(std::size_t j = 0; j < s.number_of_points; ++j) {
     if(group[j] == j) {

@@ -8,12 +8,15 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_POINT_GRID_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_POINT_GRID_H
 
+#include <CGAL/Proximity_graphs/internal/Huge_pages.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -39,7 +42,10 @@ public:
     for(int k = 0; k < d_; ++k)
       dims_[std::size_t(k)] = int((std::max)(1.0, (std::min)(std::ceil(extent[std::size_t(k)] * inverse_side_), 1e6)));
     const std::size_t cells = number_of_cells();
-    std::vector<std::uint32_t> cell(n);
+    std::vector<std::uint32_t> cell;
+    reserve_on_huge_pages(cell, n);
+    cell.resize(n);
+    reserve_on_huge_pages(start_, cells + 1);
     start_.assign(cells + 1, 0);
     double x[3];
     for(std::size_t i = 0; i < n; ++i) {
@@ -48,10 +54,21 @@ public:
       ++start_[cell[i] + 1];
     }
     for(std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    reserve_on_huge_pages(order_, n);
     order_.resize(n);
+    reserve_on_huge_pages(points_, n * std::size_t(d_));
     points_.resize(n * std::size_t(d_));
     std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
     for(std::size_t i = 0; i < n; ++i) {
+#if defined(__GNUC__)
+      // the writes go to random places of large arrays: fetch those of a later point ahead
+      constexpr std::size_t ahead = 16;
+      if(i + ahead < n) {
+        const std::size_t later = cursor[cell[i + ahead]];
+        __builtin_prefetch(points_.data() + later * std::size_t(d_), 1);
+        __builtin_prefetch(order_.data() + later, 1);
+      }
+#endif
       const std::uint32_t at = cursor[cell[i]]++;
       order_[at] = Id(i);
       for(int k = 0; k < d_; ++k) points_[std::size_t(at) * std::size_t(d_) + std::size_t(k)] = coordinate(i, k);
@@ -123,6 +140,13 @@ public:
   }
   const std::array<int, 3>& dims() const { return dims_; }
 
+  // The positions [first, second) of the points of cells (x0..x1, y, z), a row along the first axis.
+  std::pair<Id, Id> row_range(int x0, int x1, int y, int z) const
+  {
+    const std::size_t row = std::size_t(dims_[0]) * (std::size_t(y) + std::size_t(dims_[1]) * std::size_t(z));
+    return {start_[row + std::size_t(x0)], start_[row + std::size_t(x1) + 1]};
+  }
+
   // Calls f(position) for every point of cell c.
   template <class F>
   void for_each_in_cell(std::size_t c, const F& f) const
@@ -176,9 +200,8 @@ private:
   template <int D, class F>
   void scan_row(const double* x, int x0, int x1, int y, int z, const F& f) const
   {
-    const std::size_t row = std::size_t(dims_[0]) * (std::size_t(y) + std::size_t(dims_[1]) * std::size_t(z));
-    const std::uint32_t begin = start_[row + std::size_t(x0)], end = start_[row + std::size_t(x1) + 1];
-    for(std::uint32_t i = begin; i < end; ++i) f(std::size_t(i), squared_distance<D>(x, point(i)));
+    const std::pair<Id, Id> range = row_range(x0, x1, y, z);
+    for(std::uint32_t i = range.first; i < range.second; ++i) f(std::size_t(i), squared_distance<D>(x, point(i)));
   }
 
   template <int D, class F>

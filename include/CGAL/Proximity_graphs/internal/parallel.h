@@ -36,17 +36,19 @@ constexpr bool is_parallel()
 }
 
 // Calls `f(begin, end)` on chunks covering [0, n): one call when sequential, TBB's chunks when
-// parallel. Callers write results to disjoint places, so the output does not depend on the split.
+// parallel, of at least `grain` items unless n is smaller. Callers write results to disjoint places,
+// so the output does not depend on the split.
 template <class ConcurrencyTag, class F>
-void for_each_chunk(std::size_t n, const F& f)
+void for_each_chunk(std::size_t n, const F& f, std::size_t grain = 1024)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr(is_parallel<ConcurrencyTag>()) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
                       [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
     return;
   }
 #endif
+  (void)grain;
   if(n > 0) f(std::size_t(0), n);
 }
 
