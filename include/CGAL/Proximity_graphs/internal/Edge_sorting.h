@@ -9,7 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_EDGE_SORTING_H
 
 #include <CGAL/Proximity_graphs/Edge_list.h>
-#include <CGAL/Proximity_graphs/internal/Huge_pages.h>
+#include <CGAL/Proximity_graphs/internal/Memory_hints.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
 
 #include <algorithm>
@@ -23,26 +23,23 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
+// `f(v)` for a vector of local edges, or for each vector of a vector of them.
 template <class Id, class F>
-void for_each_local_edge(const std::vector<std::pair<Id, Id>>& edges, const F& f)
+void for_each_local_vector(const std::vector<std::pair<Id, Id>>& edges, const F& f)
 {
-  for(const auto& e : edges) f(std::size_t(e.first), std::size_t(e.second));
+  f(edges);
 }
 template <class Id, class F>
-void for_each_local_edge(const std::vector<std::vector<std::pair<Id, Id>>>& chunks, const F& f)
+void for_each_local_vector(const std::vector<std::vector<std::pair<Id, Id>>>& chunks, const F& f)
 {
-  for(const auto& chunk : chunks) for_each_local_edge(chunk, f);
+  for(const auto& chunk : chunks) f(chunk);
 }
-template <class Id>
-std::size_t number_of_local_edges(const std::vector<std::pair<Id, Id>>& edges)
-{
-  return edges.size();
-}
-template <class Id>
-std::size_t number_of_local_edges(const std::vector<std::vector<std::pair<Id, Id>>>& chunks)
+
+template <class Local>
+std::size_t number_of_local_edges(const Local& local)
 {
   std::size_t m = 0;
-  for(const auto& chunk : chunks) m += chunk.size();
+  for_each_local_vector(local, [&](const auto& v) { m += v.size(); });
   return m;
 }
 
@@ -58,18 +55,43 @@ std::vector<Edge> sorted_input_edges_with(const Local& local, const std::vector<
   reserve_on_huge_pages(end, n + 1);
   end.assign(n + 1, 0);
   Count* const bucket = end.data() + 1;
-  for_each_local_edge(local, [&](std::size_t a, std::size_t b) { ++bucket[(std::min)(input_index[a], input_index[b])]; });
+  // The counts and the edges go to random places of large arrays: what an edge 32 (or 16) places
+  // later will touch is fetched ahead.
+  const auto smaller = [&](const auto& e) { return (std::min)(input_index[e.first], input_index[e.second]); };
+  for_each_local_vector(local, [&](const auto& v) {
+    for(std::size_t k = 0; k < v.size(); ++k) {
+      if(k + 32 < v.size()) prefetch_for_write(bucket + smaller(v[k + 32]));
+      ++bucket[smaller(v[k])];
+    }
+  });
   for(std::size_t i = 0; i < n; ++i) end[i + 1] += end[i];
   std::vector<Edge> edges;
   reserve_on_huge_pages(edges, end[n]);
   edges.resize(end[n]);
-  for_each_local_edge(local, [&](std::size_t a, std::size_t b) {
-    const std::size_t i = input_index[a], j = input_index[b];
-    edges[end[(std::min)(i, j)]++] = Edge((std::min)(i, j), (std::max)(i, j));
+  for_each_local_vector(local, [&](const auto& v) {
+    for(std::size_t k = 0; k < v.size(); ++k) {
+      if(k + 32 < v.size()) prefetch_for_write(end.data() + smaller(v[k + 32]));
+      if(k + 16 < v.size()) prefetch_for_write(edges.data() + end[smaller(v[k + 16])]);
+      const std::size_t i = input_index[v[k].first], j = input_index[v[k].second];
+      edges[end[(std::min)(i, j)]++] = Edge((std::min)(i, j), (std::max)(i, j));
+    }
   });
   for_each_chunk<ConcurrencyTag>(n, [&](std::size_t first, std::size_t last) {
-    for(std::size_t i = first; i < last; ++i)
-      std::sort(edges.begin() + std::ptrdiff_t(i == 0 ? 0 : end[i - 1]), edges.begin() + std::ptrdiff_t(end[i]));
+    for(std::size_t i = first; i < last; ++i) {
+      Edge* const b = edges.data() + (i == 0 ? 0 : end[i - 1]);
+      Edge* const e = edges.data() + end[i];
+      if(e - b > 16) {
+        std::sort(b, e);
+        continue;
+      }
+      // a bucket holds a few edges of the same smaller endpoint: insertion sort on the other one
+      for(Edge* x = b + 1; x < e; ++x) {
+        const std::size_t v = x->second;
+        Edge* y = x;
+        for(; y > b && (y - 1)->second > v; --y) y->second = (y - 1)->second;
+        y->second = v;
+      }
+    }
   });
   return edges;
 }

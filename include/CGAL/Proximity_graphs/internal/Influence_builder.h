@@ -13,7 +13,7 @@
 #include <CGAL/Proximity_graphs/internal/Approximate_frame.h>
 #include <CGAL/Proximity_graphs/internal/Edge_sorting.h>
 #include <CGAL/Proximity_graphs/internal/Exact_coordinates.h>
-#include <CGAL/Proximity_graphs/internal/Huge_pages.h>
+#include <CGAL/Proximity_graphs/internal/Memory_hints.h>
 #include <CGAL/Proximity_graphs/internal/Point_grid.h>
 #include <CGAL/Proximity_graphs/internal/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
@@ -163,16 +163,15 @@ public:
 
   // `exact` holds every input point (input order, it must outlive this object); the sites are the
   // input points `site_input[0..m-1]`, `approximate(i, k)` the mapped approximate coordinate k of
-  // site i. `grid_side > 0` builds a grid of that cell width, else a kd-tree.
+  // site i. `grid`, a complete grid of the sites built from `approximate`, is used if given, else
+  // a kd-tree is built.
   template <class Approximate>
   Influence_sites(const Exact_coordinates<FT>& exact, const std::vector<std::size_t>& site_input,
-                  const Approximate_frame& frame, const Approximate& approximate, double grid_side)
-    : frame_(frame), d_(frame.d)
+                  const Approximate_frame& frame, const Approximate& approximate, std::unique_ptr<Point_grid> grid)
+    : frame_(frame), d_(frame.d), grid_(std::move(grid))
   {
     const std::size_t m = site_input.size();
-    if(grid_side > 0) {
-      grid_ = std::make_unique<Point_grid>(d_, m, approximate, frame.extent, grid_side);
-    } else {
+    if(!grid_) {
       std::vector<double> mapped(m * std::size_t(d_));
       for(std::size_t i = 0; i < m; ++i)
         for(int k = 0; k < d_; ++k) mapped[i * std::size_t(d_) + std::size_t(k)] = approximate(i, k);
@@ -277,12 +276,25 @@ public:
       }
       const Id end_of_cell = own.first + Id(g.cell_size(ci));
       const double* const points = g.points().data(); // loaded once: `out` may alias it for the compiler
+      const double limit = bound;
       for(Id p = own.first; p < end_of_cell; ++p) {
         const double* x = points + std::size_t(p) * D;
+        // Most pairs are rejected, unpredictably: the candidates within the bound are first listed
+        // without a branch, then tested.
         const auto scan = [&](Id begin, Id end) {
-          for(Id q = begin; q < end; ++q) {
-            const double s = squared_distance_of(x, points + std::size_t(q) * D, D); // as frame_.squared_distance()
-            if(s <= bound) test(p, q, s, out);
+          constexpr Id block = 32;
+          Id near[block];
+          double squared[block];
+          for(Id first = begin; first < end; first += block) {
+            const Id last = (std::min)(end, first + block);
+            Id found = 0;
+            for(Id q = first; q < last; ++q) {
+              const double s = squared_distance_of(x, points + std::size_t(q) * D, D); // as frame_.squared_distance()
+              near[found] = q;
+              squared[found] = s;
+              found += Id(s <= limit);
+            }
+            for(Id k = 0; k < found; ++k) test(p, near[k], squared[k], out);
           }
         };
         scan(p + 1, own.second);
@@ -364,10 +376,10 @@ private:
 
   Approximate_frame frame_;
   int d_;
-  std::vector<std::size_t> input_index_;
-  Exact_by_position<FT> exact_;
   std::unique_ptr<Point_grid> grid_;
   std::unique_ptr<Point_kd_tree> tree_;
+  std::vector<std::size_t> input_index_;
+  Exact_by_position<FT> exact_;
 };
 
 } // namespace internal

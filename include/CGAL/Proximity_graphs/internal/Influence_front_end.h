@@ -17,7 +17,7 @@
 #include <CGAL/Proximity_graphs/internal/Approximate_frame.h>
 #include <CGAL/Proximity_graphs/internal/Edge_sorting.h>
 #include <CGAL/Proximity_graphs/internal/Exact_coordinates.h>
-#include <CGAL/Proximity_graphs/internal/Huge_pages.h>
+#include <CGAL/Proximity_graphs/internal/Memory_hints.h>
 #include <CGAL/Proximity_graphs/internal/Influence_builder.h>
 #include <CGAL/Proximity_graphs/internal/Point_dimension.h>
 
@@ -116,9 +116,7 @@ std::vector<std::uint32_t> coincident_groups(const Exact_coordinates<FT>& c)
       const std::size_t last = (std::min)(n, first + batch);
       for(std::size_t i = first; i < last; ++i) {
         slots[i - first] = slot_of(i);
-#if defined(__GNUC__)
-        __builtin_prefetch(table.data() + slots[i - first]);
-#endif
+        prefetch_for_write(table.data() + slots[i - first]);
       }
       for(std::size_t i = first; i < last; ++i)
         for(std::size_t b = slots[i - first];; b = (b + 1) & (buckets - 1)) {
@@ -235,6 +233,7 @@ inline double uniform_grid_side(const Approximate_frame& f, std::size_t n, doubl
 // Builds the search structure on the sites: the uniform grid in 2D and 3D unless the points are so
 // clustered that the mean population of a point's cell exceeds 8 times the target, after one
 // attempt with finer cells (points on a surface have crowded but few cells); the kd-tree otherwise.
+// The population is found by the grid's counting pass, which stops there when it is too high.
 template <class ConcurrencyTag, class FT>
 std::unique_ptr<Influence_sites<ConcurrencyTag, FT>>
 make_influence_sites(const Input_sites<FT>& s, const Approximate_frame& frame, Spatial_index index,
@@ -243,18 +242,20 @@ make_influence_sites(const Input_sites<FT>& s, const Approximate_frame& frame, S
   const std::size_t n = s.size();
   typedef Influence_sites<ConcurrencyTag, FT> Sites;
   const auto mapped = mapped_coordinates(s, frame);
-  const auto make = [&](double side) { return std::make_unique<Sites>(s.exact, s.input_index, frame, mapped, side); };
-  if(index == Spatial_index::kd_tree || s.d > 3 || s.d < 2) return make(0);
+  const auto make = [&](std::unique_ptr<Point_grid> grid) {
+    return std::make_unique<Sites>(s.exact, s.input_index, frame, mapped, std::move(grid));
+  };
+  if(index == Spatial_index::kd_tree || s.d > 3 || s.d < 2) return make(nullptr);
   double side = (std::max)(uniform_grid_side(frame, n, per_cell), minimum_side);
-  if(index == Spatial_index::grid) return make(side);
+  const double limit = index == Spatial_index::grid ? std::numeric_limits<double>::infinity() : 8 * per_cell + 8;
   for(int attempt = 0; attempt < 2; ++attempt) {
-    const double population = Point_grid::mean_cell_population(s.d, n, mapped, frame.extent, side);
-    if(population <= 8 * per_cell + 8) return make(side);
-    const double finer = side / std::sqrt(population / per_cell);
+    auto grid = std::make_unique<Point_grid>(s.d, n, mapped, frame.extent, side, limit);
+    if(grid->complete()) return make(std::move(grid));
+    const double finer = side / std::sqrt(grid->mean_cell_population() / per_cell);
     if(attempt > 0 || finer < minimum_side || Point_grid::number_of_cells(s.d, frame.extent, finer) > 8 * double(n) + 64) break;
     side = finer;
   }
-  return make(0);
+  return make(nullptr);
 }
 
 template <class NP>

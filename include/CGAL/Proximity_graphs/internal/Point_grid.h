@@ -8,7 +8,7 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_POINT_GRID_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_POINT_GRID_H
 
-#include <CGAL/Proximity_graphs/internal/Huge_pages.h>
+#include <CGAL/Proximity_graphs/internal/Memory_hints.h>
 
 #include <algorithm>
 #include <array>
@@ -33,9 +33,12 @@ public:
   typedef std::uint32_t Id;
 
   // Buckets the points 0..n-1, whose coordinates are `coordinate(i, k)`, into cells of width
-  // `side`; the number of cells along axis k is ceil(extent[k] / side), at least 1.
+  // `side`; the number of cells along axis k is ceil(extent[k] / side), at least 1. If the mean
+  // population of a point's cell (see `mean_cell_population()`) exceeds `population_limit`, the
+  // points are counted only: `complete()` is false and the grid holds no points.
   template <class Coordinate>
-  Point_grid(int d, std::size_t n, const Coordinate& coordinate, const std::vector<double>& extent, double side)
+  Point_grid(int d, std::size_t n, const Coordinate& coordinate, const std::vector<double>& extent, double side,
+             double population_limit = std::numeric_limits<double>::infinity())
     : d_(d), side_(side), inverse_side_(1 / side)
   {
     dims_ = {1, 1, 1};
@@ -51,7 +54,18 @@ public:
     for(std::size_t i = 0; i < n; ++i) {
       for(int k = 0; k < d_; ++k) x[k] = coordinate(i, k);
       cell[i] = std::uint32_t(cell_index(x));
+    }
+    for(std::size_t i = 0; i < n; ++i) { // random increments: the count of a later point is fetched ahead
+      if(i + 32 < n) prefetch_for_write(start_.data() + cell[i + 32] + 1);
       ++start_[cell[i] + 1];
+    }
+    double squares = 0;
+    for(std::size_t c = 0; c < cells; ++c) squares += double(start_[c + 1]) * double(start_[c + 1]);
+    population_ = n == 0 ? 0 : squares / double(n);
+    if(population_ > population_limit) {
+      complete_ = false;
+      std::vector<std::uint32_t>().swap(start_);
+      return;
     }
     for(std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
     reserve_on_huge_pages(order_, n);
@@ -60,15 +74,15 @@ public:
     points_.resize(n * std::size_t(d_));
     std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
     for(std::size_t i = 0; i < n; ++i) {
-#if defined(__GNUC__)
-      // the writes go to random places of large arrays: fetch those of a later point ahead
-      constexpr std::size_t ahead = 16;
-      if(i + ahead < n) {
-        const std::size_t later = cursor[cell[i + ahead]];
-        __builtin_prefetch(points_.data() + later * std::size_t(d_), 1);
-        __builtin_prefetch(order_.data() + later, 1);
+      // The writes go to random places of large arrays: fetch the cursor of the point 32 places
+      // ahead, and the places where the point 16 places ahead will be written (its cursor is in
+      // cache by now).
+      if(i + 32 < n) prefetch_for_write(cursor.data() + cell[i + 32]);
+      if(i + 16 < n) {
+        const std::size_t later = cursor[cell[i + 16]];
+        prefetch_for_write(points_.data() + later * std::size_t(d_));
+        prefetch_for_write(order_.data() + later);
       }
-#endif
       const std::uint32_t at = cursor[cell[i]]++;
       order_[at] = Id(i);
       for(int k = 0; k < d_; ++k) points_[std::size_t(at) * std::size_t(d_) + std::size_t(k)] = coordinate(i, k);
@@ -93,28 +107,9 @@ public:
   std::size_t cell_size(std::size_t c) const { return start_[c + 1] - start_[c]; }
 
   // The sum over cells of (points in the cell)^2 / points: the mean number of points in the cell of a
-  // point; large when the points are clustered. Computed without building the grid.
-  template <class Coordinate>
-  static double mean_cell_population(int d, std::size_t n, const Coordinate& coordinate,
-                                     const std::vector<double>& extent, double side)
-  {
-    std::array<std::size_t, 3> dims = {1, 1, 1};
-    for(int k = 0; k < d; ++k)
-      dims[std::size_t(k)] = std::size_t((std::max)(1.0, (std::min)(std::ceil(extent[std::size_t(k)] / side), 1e6)));
-    std::vector<std::uint32_t> count(dims[0] * dims[1] * dims[2], 0);
-    for(std::size_t i = 0; i < n; ++i) {
-      std::size_t c = 0;
-      for(int k = d - 1; k >= 0; --k) {
-        const double f = std::floor(coordinate(i, k) / side);
-        const std::size_t ck = !(f > 0) ? 0 : (f >= double(dims[std::size_t(k)] - 1) ? dims[std::size_t(k)] - 1 : std::size_t(f));
-        c = c * dims[std::size_t(k)] + ck;
-      }
-      ++count[c];
-    }
-    double s = 0;
-    for(std::uint32_t c : count) s += double(c) * double(c);
-    return n == 0 ? 0 : s / double(n);
-  }
+  // point; large when the points are clustered.
+  double mean_cell_population() const { return population_; }
+  bool complete() const { return complete_; }
 
   int coordinate_cell(double x, int k) const
   {
@@ -282,6 +277,8 @@ private:
 
   int d_;
   double side_, inverse_side_;
+  double population_ = 0;
+  bool complete_ = true;
   std::array<int, 3> dims_;
   std::vector<std::uint32_t> start_;
   std::vector<Id> order_;

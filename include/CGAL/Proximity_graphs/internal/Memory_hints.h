@@ -5,8 +5,8 @@
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_HUGE_PAGES_H
-#define CGAL_PROXIMITY_GRAPHS_INTERNAL_HUGE_PAGES_H
+#ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_MEMORY_HINTS_H
+#define CGAL_PROXIMITY_GRAPHS_INTERNAL_MEMORY_HINTS_H
 
 #include <cstddef>
 #include <cstdint>
@@ -53,8 +53,19 @@ void reserve_on_huge_pages(std::vector<T>& v, std::size_t n)
   v.swap(fresh);
 }
 
+// Asks for the cache line at `p` ahead of a write to it: for passes that write to random places of
+// large arrays, where waiting for each line in turn would dominate.
+inline void prefetch_for_write(const void* p)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(p, 1);
+#else
+  (void)p;
+#endif
+}
+
 } // namespace internal
 } // namespace Proximity_graphs
 } // namespace CGAL
 
-#endif // CGAL_PROXIMITY_GRAPHS_INTERNAL_HUGE_PAGES_H
+#endif // CGAL_PROXIMITY_GRAPHS_INTERNAL_MEMORY_HINTS_H
