@@ -1502,6 +1502,73 @@ TEST_CASE("3D: r-SIG edge counts are at most c r n", "[3d][bound]")
 // Clustered data: half the points in a cube 1e-6 the size of the bounding box
 // ===========================================================================
 
+// Inputs that take the unit disk graph's sparse grid: most points in a cube of side 1e-6, so that
+// the dense grid's cell of the cluster holds far more than its limit and finer dense cells would be
+// too many. Half of the inputs put the cluster on a lattice of spacing 2^-24 (exact in double, many
+// duplicates) with R a multiple of the spacing, so that distances tie with R.
+template <std::size_t D>
+void check_sparse_grid_udg(std::size_t inputs)
+{
+  using namespace pg_gen;
+  Engine e(pt::seed() + 31000 + D);
+  const double spacing = std::ldexp(1.0, -24);
+  Problems pr;
+  std::size_t edges = 0, ties = 0;
+  for (std::size_t t = 0; t < inputs && pr.empty(); ++t) {
+    const std::size_t n = small_size(e, 150, 400), inside = n - n / 8;
+    const bool lattice = coin(e);
+    Points<D> p;
+    double R;
+    if (!lattice) {
+      p = clustered<D>(e, n, inside);
+      R = random_real(e, 1e-8, 4e-7);
+    } else {
+      p = uniform_doubles<D>(e, n - inside, 0.0, 1.0);
+      Point<D> corner;
+      for (std::size_t c = 0; c < D; ++c) corner[c] = std::round(random_real(e, 0.2, 0.8) / spacing) * spacing;
+      for (std::size_t k = 0; k < inside; ++k) {
+        const Point<D> q = random_integer_point<D>(e, 0, 6);
+        Point<D> x;
+        for (std::size_t c = 0; c < D; ++c) x[c] = corner[c] + q[c] * spacing; // exact
+        p.push_back(x);
+      }
+      shuffle(e, p);
+      R = spacing * double(small_size(e, 1, 3));
+    }
+    const auto pts = to_kernel<Epick, D>(p);
+    {
+      // the structure unit_disk_graph() builds for this input
+      namespace I = PG::internal;
+      const auto input = I::read_input_sites(pts, CGAL::parameters::default_values());
+      const I::Approximate_frame frame = I::frame_of(input);
+      const auto sites = I::make_unit_disk_sites<CGAL::Sequential_tag>(input, frame, I::radius_in_frame(frame, {R, R}).second,
+                                                                       PG::Spatial_index::automatic);
+      if (std::string(sites->structure_name()) != "sparse grid")
+        pr.push_back("input " + std::to_string(t) + " took the " + sites->structure_name() + ", not the sparse grid");
+    }
+    const O::Influence_oracle o(p);
+    for (bool strict : {false, true}) {
+      const std::string what = "input " + std::to_string(t) + " (" + (lattice ? "lattice" : "random") + " cluster, " +
+                               std::to_string(n) + " points) UDG R=" + pt::format_double(R) + " " + strictness(strict);
+      const Edges expected = o.unit_disk_graph(Q(R) * Q(R), strict);
+      if (strict && expected != o.unit_disk_graph(Q(R) * Q(R), false)) ++ties;
+      edges += expected.size();
+      compare_edge_list(what, PG::make_unit_disk_graph(pts, R, P::strict(strict)), expected, o, pr);
+#ifdef CGAL_LINKED_WITH_TBB
+      compare_edge_list(what + " Parallel_tag", PG::make_unit_disk_graph<CGAL::Parallel_tag>(pts, R, P::strict(strict)),
+                        expected, o, pr);
+#endif
+    }
+  }
+  std::cout << D << "D sparse-grid UDG: " << inputs << " inputs, " << edges << " oracle edges, " << ties
+            << " with ties at R" << std::endl;
+  CHECK(ties > 0);
+  report(std::to_string(D) + "D clustered UDG on the sparse grid (seed " + std::to_string(pt::seed()) + "):\n", pr);
+}
+
+TEST_CASE("2D: clustered UDG on the sparse grid equals the oracle", "[2d][clustered][udg]") { check_sparse_grid_udg<2>(60); }
+TEST_CASE("3D: clustered UDG on the sparse grid equals the oracle", "[3d][clustered][udg]") { check_sparse_grid_udg<3>(60); }
+
 TEST_CASE("3D: clustered input, all spatial indices, checked on sampled sites", "[3d][clustered]")
 {
   pg_gen::Engine e(pt::seed() + 20000);

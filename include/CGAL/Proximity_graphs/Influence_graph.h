@@ -114,7 +114,8 @@ constructions. The result does not depend on it; it exists to tune and to verify
 */
 enum class Spatial_index
 {
-  automatic, ///< a uniform grid in 2D and 3D unless the points are strongly clustered, else a kd-tree (default)
+  automatic, ///< a uniform grid in 2D and 3D unless the points are strongly clustered, else a kd-tree (default);
+             ///< for the unit disk graph in 2D and 3D, a sparse grid of the occupied cells instead of the kd-tree
   grid,      ///< always the uniform grid (dimensions 2 and 3 only; falls back to the kd-tree otherwise)
   kd_tree    ///< always the kd-tree
 };

@@ -16,8 +16,10 @@
 #include <CGAL/Proximity_graphs/internal/Memory_hints.h>
 #include <CGAL/Proximity_graphs/internal/Point_grid.h>
 #include <CGAL/Proximity_graphs/internal/Point_kd_tree.h>
+#include <CGAL/Proximity_graphs/internal/Sparse_grid.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/enum.h>
 
 #include <algorithm>
@@ -170,29 +172,42 @@ public:
                   const Approximate_frame& frame, const Approximate& approximate, std::unique_ptr<Point_grid> grid)
     : frame_(frame), d_(frame.d), grid_(std::move(grid))
   {
+    if(!grid_) tree_ = Point_kd_tree::of_points(d_, site_input.size(), approximate);
+    finish(exact, site_input);
+  }
+  // The same on a sparse grid, which serves `disk_edges()` only (the unit disk graph of clustered
+  // points, with cells at least as wide as the disk).
+  Influence_sites(const Exact_coordinates<FT>& exact, const std::vector<std::size_t>& site_input,
+                  const Approximate_frame& frame, std::unique_ptr<Sparse_grid> sparse)
+    : frame_(frame), d_(frame.d), sparse_(std::move(sparse))
+  {
+    finish(exact, site_input);
+  }
+  Influence_sites(const Influence_sites&) = delete;
+  Influence_sites& operator=(const Influence_sites&) = delete;
+
+private:
+  void finish(const Exact_coordinates<FT>& exact, const std::vector<std::size_t>& site_input)
+  {
     const std::size_t m = site_input.size();
-    if(!grid_) {
-      std::vector<double> mapped(m * std::size_t(d_));
-      for(std::size_t i = 0; i < m; ++i)
-        for(int k = 0; k < d_; ++k) mapped[i * std::size_t(d_) + std::size_t(k)] = approximate(i, k);
-      std::vector<Id> ids(m);
-      for(std::size_t i = 0; i < m; ++i) ids[i] = Id(i);
-      tree_ = std::make_unique<Point_kd_tree>(d_, mapped, ids);
-    }
-    const std::vector<Id>& order = grid_ ? grid_->order() : tree_->order();
+    const std::vector<Id>& order = grid_ ? grid_->order() : sparse_ ? sparse_->order() : tree_->order();
     reserve_on_huge_pages(input_index_, m);
     input_index_.resize(m);
     for(std::size_t j = 0; j < m; ++j) input_index_[j] = site_input[order[j]];
     exact_ = Exact_by_position<FT>{&exact, &input_index_};
   }
-  Influence_sites(const Influence_sites&) = delete;
-  Influence_sites& operator=(const Influence_sites&) = delete;
 
+public:
+  // "grid", "sparse grid" or "kd-tree": the structure in use, for tests and diagnostics
+  const char* structure_name() const { return grid_ ? "grid" : sparse_ ? "sparse grid" : "kd-tree"; }
   std::size_t size() const { return input_index_.size(); }
   const std::vector<std::size_t>& input_index() const { return input_index_; }
   const Approximate_frame& frame() const { return frame_; }
   const Exact_by_position<FT>& exact() const { return exact_; }
-  const double* point(std::size_t position) const { return grid_ ? grid_->point(position) : tree_->point(position); }
+  const double* point(std::size_t position) const
+  {
+    return grid_ ? grid_->point(position) : sparse_ ? sparse_->point(position) : tree_->point(position);
+  }
   double approximate_distance(std::size_t p, std::size_t q) const { return std::sqrt(frame_.squared_distance(point(p), point(q))); }
 
   // Calls `row(p, ids)` for every site p with its k nearest other sites (positions, nearest first,
@@ -235,6 +250,11 @@ public:
       }
       if(edge) out.emplace_back(Id(p), Id(q));
     };
+    if(sparse_) {
+      CGAL_precondition(sparse_->side() >= std::sqrt(bound));
+      if(d_ == 2) return disk_edges_on_sparse_grid<2>(bound, test);
+      return disk_edges_on_sparse_grid<3>(bound, test);
+    }
     if(grid_ && grid_->side() >= std::sqrt(bound)) {
       if(d_ == 2) return disk_edges_on_grid<2>(bound, test);
       return disk_edges_on_grid<3>(bound, test);
@@ -249,6 +269,7 @@ public:
   template <class F>
   void for_each_in_ball(const double* x, double bound, const F& f) const
   {
+    CGAL_precondition(!sparse_);
     if(grid_) grid_->for_each_in_ball(x, bound, f);
     else tree_->for_each_in_ball(x, bound, f);
   }
@@ -269,38 +290,71 @@ public:
       const std::pair<Id, Id> own = g.row_range(c[0], x1, c[1], c[2]); // this cell and the next one
       std::array<std::pair<Id, Id>, 4> rows;
       std::size_t count = 0;
-      const int shifts[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
       for(int r = 0; r < (D > 2 ? 4 : 1); ++r) {
-        const int y = c[1] + shifts[r][0], z = c[2] + shifts[r][1];
+        const int y = c[1] + following_rows[r][0], z = c[2] + following_rows[r][1];
         if(y >= 0 && y < dims[1] && z < dims[2]) rows[count++] = g.row_range(x0, x1, y, z);
       }
-      const Id end_of_cell = own.first + Id(g.cell_size(ci));
-      const double* const points = g.points().data(); // loaded once: `out` may alias it for the compiler
-      const double limit = bound;
-      for(Id p = own.first; p < end_of_cell; ++p) {
-        const double* x = points + std::size_t(p) * D;
-        // Most pairs are rejected, unpredictably: the candidates within the bound are first listed
-        // without a branch, then tested.
-        const auto scan = [&](Id begin, Id end) {
-          constexpr Id block = 32;
-          Id near[block];
-          double squared[block];
-          for(Id first = begin; first < end; first += block) {
-            const Id last = (std::min)(end, first + block);
-            Id found = 0;
-            for(Id q = first; q < last; ++q) {
-              const double s = squared_distance_of(x, points + std::size_t(q) * D, D); // as frame_.squared_distance()
-              near[found] = q;
-              squared[found] = s;
-              found += Id(s <= limit);
-            }
-            for(Id k = 0; k < found; ++k) test(p, near[k], squared[k], out);
-          }
-        };
-        scan(p + 1, own.second);
-        for(std::size_t r = 0; r < count; ++r) scan(rows[r].first, rows[r].second);
-      }
+      pairs_of_cell<D>(g.points().data(), own.first, own.first + Id(g.cell_size(ci)), own.second, rows, count, bound,
+                       test, out);
     });
+  }
+
+  // The same over the occupied cells of a sparse grid; the rows are found by hashing.
+  template <int D, class Test>
+  Edge_chunks disk_edges_on_sparse_grid(double bound, const Test& test) const
+  {
+    const Sparse_grid& g = *sparse_;
+    const std::vector<Sparse_grid::Cell>& cells = g.cells();
+    return collect_edges(cells.size(), [&](std::size_t ci, std::vector<Local_edge>& out) {
+      const Sparse_grid::Cell& cell = cells[ci];
+      const std::array<Sparse_grid::Index, 3>& c = cell.c;
+      Id own_end = cell.end; // and the next cell of the row, if it is the neighbour
+      if(ci + 1 < cells.size()) {
+        const std::array<Sparse_grid::Index, 3>& n = cells[ci + 1].c;
+        if(n[2] == c[2] && n[1] == c[1] && n[0] == c[0] + 1) own_end = cells[ci + 1].end;
+      }
+      std::array<std::pair<Id, Id>, 4> rows;
+      std::size_t count = 0;
+      for(int r = 0; r < (D > 2 ? 4 : 1); ++r) {
+        const std::pair<Id, Id> range =
+          g.row_range(c[0] - 1, c[0] + 1, c[1] + following_rows[r][0], c[2] + following_rows[r][1]);
+        if(range.first < range.second) rows[count++] = range;
+      }
+      pairs_of_cell<D>(g.points().data(), cell.begin, cell.end, own_end, rows, count, bound, test, out);
+    });
+  }
+
+  // The rows (dy, dz) that follow a cell's row among its neighbours: (y+1, z), then three at z+1.
+  static constexpr int following_rows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+
+  // Tests the points p of [begin, end) against the later points of their cell and of the next one,
+  // up to `own_end`, and against the `count` ranges of `rows`. Most pairs are rejected,
+  // unpredictably: the candidates within `bound` are first listed without a branch, then tested.
+  template <int D, class Test>
+  void pairs_of_cell(const double* points, Id begin, Id end, Id own_end, const std::array<std::pair<Id, Id>, 4>& rows,
+                     std::size_t count, double bound, const Test& test, std::vector<Local_edge>& out) const
+  {
+    for(Id p = begin; p < end; ++p) {
+      const double* x = points + std::size_t(p) * D;
+      const auto scan = [&](Id first_q, Id end_q) {
+        constexpr Id block = 32;
+        Id near[block];
+        double squared[block];
+        for(Id first = first_q; first < end_q; first += block) {
+          const Id last = (std::min)(end_q, first + block);
+          Id found = 0;
+          for(Id q = first; q < last; ++q) {
+            const double s = squared_distance_of(x, points + std::size_t(q) * D, D); // as frame_.squared_distance()
+            near[found] = q;
+            squared[found] = s;
+            found += Id(s <= bound);
+          }
+          for(Id k = 0; k < found; ++k) test(p, near[k], squared[k], out);
+        }
+      };
+      scan(p + 1, own_end);
+      for(std::size_t r = 0; r < count; ++r) scan(rows[r].first, rows[r].second);
+    }
   }
 
 private:
@@ -353,7 +407,8 @@ private:
   // others stay empty: the concatenation of all, in item order, does not depend on the split.
   // After the first chunk of a run, its vector is reserved, on advised huge pages, for 1.5 times
   // what the run would produce at that chunk's rate: reserved pages that are never written cost no
-  // memory, while regrowing would write everything twice. It doubles if that was too little.
+  // memory, while regrowing would write everything twice. It doubles ahead of a chunk when the room
+  // left is less than twice what the previous chunk wrote.
   template <class F>
   Edge_chunks collect_edges(std::size_t count, const F& f) const
   {
@@ -361,14 +416,17 @@ private:
     Edge_chunks parts((count + chunk - 1) / chunk);
     for_each_chunk<ConcurrencyTag>(parts.size(), [&](std::size_t begin, std::size_t end) {
       std::vector<Local_edge>& out = parts[begin];
+      std::size_t previous = 0;
       for(std::size_t c = begin; c < end; ++c) {
         if(c == begin + 1) {
           const double estimate = 1.5 * double(out.size()) * double(end - begin) + 4096;
           reserve_on_huge_pages(out, std::size_t((std::min)(estimate, double(std::size_t(1) << 26))));
-        } else if(c > begin && out.size() + 4096 > out.capacity()) {
-          reserve_on_huge_pages(out, 2 * out.capacity());
         }
+        const std::size_t room = (std::max)(std::size_t(4096), 2 * previous);
+        if(c > begin && out.size() + room > out.capacity()) reserve_on_huge_pages(out, (std::max)(2 * out.capacity(), out.size() + room));
+        const std::size_t before = out.size();
         for(std::size_t i = c * chunk; i < (std::min)(count, (c + 1) * chunk); ++i) f(i, out);
+        previous = out.size() - before;
       }
     }, 1);
     return parts;
@@ -377,6 +435,7 @@ private:
   Approximate_frame frame_;
   int d_;
   std::unique_ptr<Point_grid> grid_;
+  std::unique_ptr<Sparse_grid> sparse_;
   std::unique_ptr<Point_kd_tree> tree_;
   std::vector<std::size_t> input_index_;
   Exact_by_position<FT> exact_;

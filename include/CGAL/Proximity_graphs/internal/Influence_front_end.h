@@ -234,10 +234,12 @@ inline double uniform_grid_side(const Approximate_frame& f, std::size_t n, doubl
 // clustered that the mean population of a point's cell exceeds 8 times the target, after one
 // attempt with finer cells (points on a surface have crowded but few cells); the kd-tree otherwise.
 // The population is found by the grid's counting pass, which stops there when it is too high.
+// With `sparse_side > 0` (the unit disk graph) a sparse grid of that cell width replaces the kd-tree
+// where it can: its cells hold the clustered points as evenly as a dense grid holds uniform ones.
 template <class ConcurrencyTag, class FT>
 std::unique_ptr<Influence_sites<ConcurrencyTag, FT>>
 make_influence_sites(const Input_sites<FT>& s, const Approximate_frame& frame, Spatial_index index,
-                     double per_cell, double minimum_side = 0)
+                     double per_cell, double minimum_side = 0, double sparse_side = 0)
 {
   const std::size_t n = s.size();
   typedef Influence_sites<ConcurrencyTag, FT> Sites;
@@ -255,6 +257,8 @@ make_influence_sites(const Input_sites<FT>& s, const Approximate_frame& frame, S
     if(attempt > 0 || finer < minimum_side || Point_grid::number_of_cells(s.d, frame.extent, finer) > 8 * double(n) + 64) break;
     side = finer;
   }
+  if(sparse_side > 0 && Sparse_grid::fits(s.d, frame.extent, sparse_side))
+    return std::make_unique<Sites>(s.exact, s.input_index, frame, std::make_unique<Sparse_grid>(s.d, n, mapped, sparse_side));
   return make(nullptr);
 }
 
@@ -351,6 +355,27 @@ Influence_graph r_sphere_of_influence_graph(const PointRange& points, std::size_
   return g;
 }
 
+// The search structure of the unit disk graph of radius at most `radius_upper` (input units):
+// `upper` is that bound in frame units. Cells at least as wide as the radius, so that a disk meets
+// few cells; for clustered points a sparse grid whose cells are a little wider than the largest
+// approximate distance of an edge: then floor(x / side), off by at most 2^-22 of a cell below 2^30
+// cells, puts the ends of every edge in the same or in neighbouring cells.
+template <class ConcurrencyTag, class FT>
+std::unique_ptr<Influence_sites<ConcurrencyTag, FT>>
+make_unit_disk_sites(const Input_sites<FT>& input, const Approximate_frame& frame, double upper, Spatial_index index)
+{
+  const double sparse_side = std::sqrt(frame.approximate_squared_bound(upper)) * (1 + 1.0 / 65536);
+  return make_influence_sites<ConcurrencyTag>(input, frame, index, 2, (std::min)(upper, 2.0),
+                                              index == Spatial_index::automatic ? sparse_side : 0.0);
+}
+
+// Frame-unit bounds (lower, upper) of a radius whose input-unit interval is `bounds`.
+inline std::pair<double, double> radius_in_frame(const Approximate_frame& frame, const std::pair<double, double>& bounds)
+{
+  return {bounds.first * frame.scale * (1 - 4 * Approximate_frame::unit),
+          bounds.second * frame.scale * (1 + 4 * Approximate_frame::unit) + std::numeric_limits<double>::denorm_min()};
+}
+
 template <class ConcurrencyTag, class PointRange, class Radius, class NP>
 Edge_list unit_disk_graph(const PointRange& points, const Radius& radius_value, const NP& np)
 {
@@ -364,13 +389,10 @@ Edge_list unit_disk_graph(const PointRange& points, const Radius& radius_value, 
   g.number_of_points = input.number_of_points;
   g.duplicate_groups = input.duplicate_groups;
   if(input.size() < 2) return g;
-  // Cells at least as wide as the radius, so that a ball meets few cells.
   const Approximate_frame frame = frame_of(input);
-  const double scale = frame.scale;
-  const double lower = bounds.first * scale * (1 - 4 * Approximate_frame::unit);
-  const double upper = bounds.second * scale * (1 + 4 * Approximate_frame::unit) + std::numeric_limits<double>::denorm_min();
-  const auto sites = make_influence_sites<ConcurrencyTag>(input, frame, spatial_index_of(np), 2, (std::min)(upper, 2.0));
-  g.edges = sorted_input_edges<ConcurrencyTag>(sites->disk_edges(radius, lower, upper, strict_of(np)), sites->input_index());
+  const std::pair<double, double> r = radius_in_frame(frame, bounds);
+  const auto sites = make_unit_disk_sites<ConcurrencyTag>(input, frame, r.second, spatial_index_of(np));
+  g.edges = sorted_input_edges<ConcurrencyTag>(sites->disk_edges(radius, r.first, r.second, strict_of(np)), sites->input_index());
   return g;
 }
 

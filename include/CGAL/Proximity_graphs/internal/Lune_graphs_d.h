@@ -73,12 +73,7 @@ public:
     : exact_(&exact), frame_(frame), d_(frame.d)
   {
     const std::size_t m = site_input.size();
-    std::vector<double> mapped(m * std::size_t(d_));
-    for(std::size_t i = 0; i < m; ++i)
-      for(int k = 0; k < d_; ++k) mapped[i * std::size_t(d_) + std::size_t(k)] = approximate(i, k);
-    std::vector<Id> ids(m);
-    for(std::size_t i = 0; i < m; ++i) ids[i] = Id(i);
-    tree_ = std::make_unique<Point_kd_tree>(d_, mapped, ids);
+    tree_ = Point_kd_tree::of_points(d_, m, approximate);
     input_index_.resize(m);
     for(std::size_t j = 0; j < m; ++j) input_index_[j] = site_input[tree_->order()[j]];
     // Bound of the error of an approximate dot product (a - b).(c - d) of mapped coordinates: each

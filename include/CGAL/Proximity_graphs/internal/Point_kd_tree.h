@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -30,6 +31,18 @@ class Point_kd_tree
 public:
   typedef std::uint32_t Id;
   static constexpr std::size_t bucket_size = 8;
+
+  // The tree of the points 0..m-1 with coordinates `coordinate(i, k)`, their ids their indices.
+  template <class Coordinate>
+  static std::unique_ptr<Point_kd_tree> of_points(int d, std::size_t m, const Coordinate& coordinate)
+  {
+    std::vector<double> coordinates(m * std::size_t(d));
+    for(std::size_t i = 0; i < m; ++i)
+      for(int k = 0; k < d; ++k) coordinates[i * std::size_t(d) + std::size_t(k)] = coordinate(i, k);
+    std::vector<Id> ids(m);
+    for(std::size_t i = 0; i < m; ++i) ids[i] = Id(i);
+    return std::make_unique<Point_kd_tree>(d, coordinates, ids);
+  }
 
   Point_kd_tree(int d, const std::vector<double>& coordinates, const std::vector<Id>& ids)
     : d_(d), order_(ids)
