@@ -101,7 +101,7 @@ std::vector<Edge> sorted_input_edges(const Local& local, const std::vector<std::
 {
   std::size_t n = 0;
   for(std::size_t i : input_index) n = (std::max)(n, i + 1);
-  // 32-bit offsets when they fit: half the memory for the two offset arrays
+  // 32-bit offsets when they fit: half the memory of the offset array
   if(number_of_local_edges(local) <= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
     return sorted_input_edges_with<ConcurrencyTag, std::uint32_t>(local, input_index, n);
   return sorted_input_edges_with<ConcurrencyTag, std::size_t>(local, input_index, n);

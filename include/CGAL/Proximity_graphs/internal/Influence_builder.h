@@ -241,8 +241,8 @@ public:
   {
     const double accept = frame_.certain_squared_bound(lower);
     const double bound = frame_.approximate_squared_bound(upper);
+    // `test` gets only pairs within `bound`: every pass below filters on it first
     const auto test = [&](std::size_t p, std::size_t q, double s, std::vector<Local_edge>& out) {
-      if(s > bound) return;
       bool edge = s < accept;
       if(!edge) {
         const Comparison_result c = exact_.compare_squared_distance(p, q, radius);
@@ -274,6 +274,7 @@ public:
     else tree_->for_each_in_ball(x, bound, f);
   }
 
+private:
   // Cells at least as wide as the ball: every pair is in one cell or in two neighbouring cells.
   // Each cell is paired with itself and with the neighbours that follow it in cell order: the next
   // cell of its row, then the rows (y+1, z) and, in 3D, (y-1..y+1, z+1), three cells each. A row is
@@ -357,7 +358,6 @@ public:
     }
   }
 
-private:
   // Approximate radii (frame units); `upper()` and `lower()` bound the true ones.
   struct Radii
   {

@@ -355,8 +355,8 @@ Influence_graph r_sphere_of_influence_graph(const PointRange& points, std::size_
   return g;
 }
 
-// The search structure of the unit disk graph of radius at most `radius_upper` (input units):
-// `upper` is that bound in frame units. Cells at least as wide as the radius, so that a disk meets
+// The search structure of the unit disk graph whose radius is at most `upper` (frame units, see
+// `radius_in_frame()`). Cells at least as wide as the radius, so that a disk meets
 // few cells; for clustered points a sparse grid whose cells are a little wider than the largest
 // approximate distance of an edge: then floor(x / side), off by at most 2^-22 of a cell below 2^30
 // cells, puts the ends of every edge in the same or in neighbouring cells.

@@ -142,13 +142,6 @@ public:
     return {start_[row + std::size_t(x0)], start_[row + std::size_t(x1) + 1]};
   }
 
-  // Calls f(position) for every point of cell c.
-  template <class F>
-  void for_each_in_cell(std::size_t c, const F& f) const
-  {
-    for(std::uint32_t i = start_[c]; i < start_[c + 1]; ++i) f(std::size_t(i));
-  }
-
   // Calls f(position, squared distance) for every point whose approximate squared distance to x is
   // at most `bound`.
   template <class F>

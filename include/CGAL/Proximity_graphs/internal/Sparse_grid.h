@@ -91,14 +91,13 @@ public:
     mask_ = slots - 1;
     reserve_on_huge_pages(table_, slots);
     table_.assign(slots, Row{0, 0, empty, empty});
+    std::size_t s = 0; // the slot of the row of cell c
     for(std::size_t c = 0; c < cells_.size(); ++c) {
-      if(c > 0 && same_row(cells_[c], cells_[c - 1])) {
-        table_[slot_of_row(cells_[c].c[1], cells_[c].c[2])].last = Id(c);
-        continue;
+      if(c == 0 || !same_row(cells_[c], cells_[c - 1])) {
+        s = slot_of_row(cells_[c].c[1], cells_[c].c[2]); // a new row: its empty slot
+        table_[s] = Row{cells_[c].c[1], cells_[c].c[2], Id(c), Id(c)};
       }
-      std::size_t s = hash(cells_[c].c[1], cells_[c].c[2]);
-      while(table_[s].first != empty) s = (s + 1) & mask_;
-      table_[s] = Row{cells_[c].c[1], cells_[c].c[2], Id(c), Id(c)};
+      table_[s].last = Id(c);
     }
   }
 
