@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_2.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_3.h>
+#include <CGAL/Proximity_graphs/internal/Circumcenter_buckets.h>
 #include <CGAL/Proximity_graphs/internal/Exact_tests.h>
 
 #include <catch2/catch.hpp>
@@ -127,4 +128,68 @@ TEST_CASE("semi-static filter of the kill tests agrees with the exact predicates
     }
   CHECK(decided > 50000);  // the filter decides most cases...
   CHECK(undecided > 1000); // ...and the inputs reach its boundary cases
+}
+
+namespace {
+
+// Checks the circumcentre bound of one cell against the exact circumcentre; returns whether the
+// cell was accepted (a bound was given).
+template <int D>
+bool check_circumcenter_bound(const std::array<double, D> (&p)[D + 1])
+{
+  std::array<double, D> center;
+  double error;
+  if(!PG::internal::Approximate_circumcenter<D>::compute(p, center, error)) return false;
+  std::array<EK::FT, D> exact;
+  if constexpr(D == 2) {
+    const EK::Point_2 c = CGAL::circumcenter(EK::Point_2(p[0][0], p[0][1]), EK::Point_2(p[1][0], p[1][1]),
+                                             EK::Point_2(p[2][0], p[2][1]));
+    exact = {c.x(), c.y()};
+  } else {
+    const EK::Point_3 c = CGAL::circumcenter(EK::Point_3(p[0][0], p[0][1], p[0][2]), EK::Point_3(p[1][0], p[1][1], p[1][2]),
+                                             EK::Point_3(p[2][0], p[2][1], p[2][2]), EK::Point_3(p[3][0], p[3][1], p[3][2]));
+    exact = {c.x(), c.y(), c.z()};
+  }
+  for(int i = 0; i < D; ++i) {
+    const EK::FT deviation = CGAL::abs(exact[i] - EK::FT(center[i]));
+    INFO("coordinate " << i << ": centre " << center[i] << ", bound " << error);
+    REQUIRE(deviation <= EK::FT(error));
+  }
+  return true;
+}
+
+} // namespace
+
+TEST_CASE("approximate circumcentres are within their error bound", "[predicates]")
+{
+  // Well-shaped, flat (a vertex 1 ulp to 2^-30 off the plane of the others), lattice, shifted and
+  // scaled cells; the exact circumcentre must lie within the bound whenever one is given.
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::uniform_int_distribution<int> lattice(-3, 3), exponent(-200, 200), flatness(1, 30);
+  std::size_t accepted[2] = {0, 0}, refused[2] = {0, 0};
+  for(int it = 0; it < 12000; ++it) {
+    const int family = it % 4;
+    const double scale = family == 3 ? std::ldexp(1.0, exponent(rng)) : 1.0;
+    const double shift = family == 2 ? 1e6 : 0.0;
+    auto coordinate = [&]() { return family == 1 ? double(lattice(rng)) : shift + scale * unit(rng); };
+    std::array<double, 3> p3[4];
+    for(auto& v : p3) v = {coordinate(), coordinate(), coordinate()};
+    std::array<double, 2> p2[3];
+    for(int k = 0; k < 3; ++k) p2[k] = {p3[k][0], p3[k][1]};
+    if(it % 3 == 0) { // nearly flat: the last vertex moved to the others' plane (line), then off it
+      const double t = unit(rng), u = unit(rng) * (1 - t), off = std::ldexp(scale, -flatness(rng));
+      for(int i = 0; i < 3; ++i)
+        p3[3][i] = p3[0][i] + t * (p3[1][i] - p3[0][i]) + u * (p3[2][i] - p3[0][i]) + (i == 2 ? off : 0.0);
+      for(int i = 0; i < 2; ++i) p2[2][i] = p2[0][i] + t * (p2[1][i] - p2[0][i]) + (i == 1 ? off : 0.0);
+      if(it % 6 == 0) p3[3][0] = std::nextafter(p3[3][0], 1e300);
+    }
+    const bool ok2 = check_circumcenter_bound<2>(p2), ok3 = check_circumcenter_bound<3>(p3);
+    ++(ok2 ? accepted : refused)[0];
+    ++(ok3 ? accepted : refused)[1];
+  }
+  CHECK(accepted[0] > 8000); // the bound is useful on most cells...
+  CHECK(accepted[1] > 8000);
+  CHECK(refused[0] > 50);    // ...and flat or degenerate ones are refused
+  CHECK(refused[1] > 50);
 }

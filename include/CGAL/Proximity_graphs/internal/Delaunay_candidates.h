@@ -8,16 +8,22 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_DELAUNAY_CANDIDATES_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_DELAUNAY_CANDIDATES_H
 
+#include <CGAL/Proximity_graphs/internal/Circumcenter_buckets.h>
 #include <CGAL/Proximity_graphs/internal/Dimension_tools.h>
 #include <CGAL/Proximity_graphs/internal/Exact_tests.h>
+#include <CGAL/Proximity_graphs/internal/Memory_hints.h>
 #include <CGAL/Proximity_graphs/internal/Union_find.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
+#include <optional>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -82,7 +88,6 @@ public:
     if(dt_.dimension() == D) {
       result.full_dimensional = true;
       full_dimensional_edges(result, m);
-      if(groups_) cospherical_cells(result);
     } else if(dt_.dimension() >= 1) {
       degenerate_edges(result, m);
       if constexpr(D == 3)
@@ -125,6 +130,38 @@ private:
     return f;
   }
 
+  // The ring flags of every edge of a cell, in the order (0,1), (0,2), ... For the Gabriel ball
+  // alone, on squared lengths in the filter's safe range, the filter runs without branches and
+  // only the edges it leaves open go to `ring_flags()`.
+  void cell_ring_flags(const std::uint32_t* ids, const double (*squared)[D + 1], std::uint8_t* flags) const
+  {
+    typedef Exact_tests<GT, D> Tests;
+    if constexpr(Tests::has_squared_length_filter) {
+      bool safe = true;
+      for(int a = 0; a <= D; ++a)
+        for(int b = a + 1; b <= D; ++b) safe = safe && Tests::squared_length_safe(squared[a][b]);
+      if(ball_ != nullptr && lune_ == nullptr && safe) {
+        int edge = 0;
+        for(int a = 0; a <= D; ++a)
+          for(int b = a + 1; b <= D; ++b, ++edge) {
+            bool kill = false, open = false;
+            for(int k = 0; k <= D; ++k) {
+              if(k == a || k == b) continue;
+              const int r = Tests::gabriel_from_safe_squared_lengths(squared[a][b], squared[a][k], squared[b][k]);
+              kill |= (r == 1);
+              open |= (r == -1);
+            }
+            flags[edge] = std::uint8_t(kill) * killed_by_ball;
+            if(open & !kill) flags[edge] = ring_flags(ids, a, b, squared);
+          }
+        return;
+      }
+    }
+    int edge = 0;
+    for(int a = 0; a <= D; ++a)
+      for(int b = a + 1; b <= D; ++b) flags[edge++] = ring_flags(ids, a, b, squared);
+  }
+
   // Merges the entries of one vertex that name the same neighbour (OR of their flags), in place;
   // returns how many distinct neighbours remain, sorted. A vertex has a few dozen entries, so a
   // small open-addressing table beats sorting them; large stars fall back to sorting.
@@ -134,16 +171,20 @@ private:
     constexpr std::uint32_t empty = 0xffffffffu; // key 2^30 - 1: never an id
     std::uint32_t* out = first;
     if(count <= 96) {
+      // at most half full: 2^bits >= 2 count
+      int bits = 4;
+      while((std::size_t(1) << bits) < 2 * count) ++bits;
+      const std::uint32_t mask = (std::uint32_t(1) << bits) - 1;
       std::uint32_t table[256];
-      std::fill(table, table + 256, empty);
+      std::fill(table, table + mask + 1, empty);
       for(const std::uint32_t* it = first; it != last; ++it) {
         const std::uint32_t key = *it >> 2;
-        std::uint32_t h = (key * 2654435761u) >> 24;
-        while(table[h] != empty && (table[h] >> 2) != key) h = (h + 1) & 255;
+        std::uint32_t h = (key * 2654435761u) >> (32 - bits);
+        while(table[h] != empty && (table[h] >> 2) != key) h = (h + 1) & mask;
         table[h] = (table[h] == empty) ? *it : (table[h] | *it);
       }
-      for(std::uint32_t e : table)
-        if(e != empty) *out++ = e;
+      for(std::uint32_t h = 0; h <= mask; ++h)
+        if(table[h] != empty) *out++ = table[h];
       std::sort(first, out); // distinct keys, so this orders by neighbour
       return std::size_t(out - first);
     }
@@ -158,15 +199,38 @@ private:
   }
 
   // Every edge appears once per incident cell: copy the cells' ids into a flat array (the only
-  // pass that follows the triangulation's pointers), count, fill, then sort and merge per vertex.
+  // pass that follows the triangulation's pointers, which also registers the cells' circumcentres
+  // when co-spherical groups are asked for), count, fill, then sort and merge per vertex.
   void full_dimensional_edges(Delaunay_candidates<GT, D>& result, std::size_t m) const
   {
+    // The triangulation data structure's cell count (infinite cells included) bounds the finite
+    // cells without the pass that counting them would take.
+    std::size_t cell_bound;
+    if constexpr(D == 2) cell_bound = dt_.tds().number_of_faces();
+    else cell_bound = dt_.tds().number_of_cells();
     std::vector<std::uint32_t> cell_ids;
-    if constexpr(D == 2) cell_ids.reserve(3 * dt_.number_of_faces());
-    else cell_ids.reserve(4 * dt_.number_of_finite_cells());
-    for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c)
+    reserve_on_huge_pages(cell_ids, (D + 1) * cell_bound);
+    std::optional<Circumcenter_buckets<D>> buckets;
+    if constexpr(Exact_tests<GT, D>::has_squared_length_filter)
+      if(groups_) {
+        const auto box = bounding_box();
+        buckets.emplace(box.first, box.second, cell_bound);
+      }
+    std::vector<Cell> refused; // cells the buckets refused: tested against their neighbours
+    for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c) {
+      const std::uint32_t k = std::uint32_t(cell_ids.size() / (D + 1));
       for(int i = 0; i <= D; ++i) cell_ids.push_back(std::uint32_t(c->vertex(i)->info()));
+      if constexpr(Exact_tests<GT, D>::has_squared_length_filter)
+        if(buckets) {
+          std::array<double, D> p[D + 1];
+          for(int i = 0; i <= D; ++i)
+            for(int j = 0; j < D; ++j) p[i][j] = c->vertex(i)->point().cartesian(j);
+          if(!buckets->add(k, p)) refused.push_back(c);
+        }
+    }
     const std::size_t number_of_cells = cell_ids.size() / (D + 1);
+    if(groups_) cospherical_cells(result, cell_ids, buckets ? &*buckets : nullptr, refused);
+    buckets.reset();
 
     std::vector<std::size_t> start(m + 1, 0);
     for(std::size_t k = 0; k < number_of_cells; ++k) {
@@ -178,7 +242,9 @@ private:
     for(std::size_t i = 0; i < m; ++i) start[i + 1] += start[i];
 
     // entry = (larger id << 2) | ring flags
-    std::vector<std::uint32_t> entries(start[m]);
+    std::vector<std::uint32_t> entries;
+    reserve_on_huge_pages(entries, start[m]);
+    entries.resize(start[m]);
     auto fill_cells = [&](std::size_t begin, std::size_t end, auto&& next_slot) {
       const bool ring_tests = (ball_ != nullptr || lune_ != nullptr);
       double squared[D + 1][D + 1];
@@ -190,9 +256,12 @@ private:
               for(int b = a + 1; b <= D; ++b)
                 squared[a][b] = squared[b][a] =
                   Exact_tests<GT, D>::squared_length(points_[ids[a]], points_[ids[b]]);
+        std::uint8_t flags[(D + 1) * D / 2] = {};
+        if(ring_tests) cell_ring_flags(ids, squared, flags);
+        int edge = 0;
         for(int a = 0; a <= D; ++a)
           for(int b = a + 1; b <= D; ++b) {
-            const std::uint8_t f = ring_tests ? ring_flags(ids, a, b, squared) : std::uint8_t(0);
+            const std::uint8_t f = flags[edge++];
             const std::uint32_t lo = (std::min)(ids[a], ids[b]), hi = (std::max)(ids[a], ids[b]);
             entries[next_slot(lo)] = (hi << 2) | f;
           }
@@ -220,7 +289,9 @@ private:
 
     result.offsets.assign(m + 1, 0);
     for(std::size_t i = 0; i < m; ++i) result.offsets[i + 1] = result.offsets[i] + kept[i];
+    reserve_on_huge_pages(result.neighbors, result.offsets[m]);
     result.neighbors.resize(result.offsets[m]);
+    reserve_on_huge_pages(result.flags, result.offsets[m]);
     result.flags.resize(result.offsets[m]);
     for_each_chunk<ConcurrencyTag>(m, [&](std::size_t begin, std::size_t end) {
       for(std::size_t i = begin; i < end; ++i)
@@ -257,26 +328,82 @@ private:
     result.flags.assign(result.neighbors.size(), 0);
   }
 
-  // Groups adjacent cells whose circumspheres coincide (the opposite vertex of the neighbour lies
-  // on the sphere of the cell): each group is one cell of the Delaunay subdivision.
-  void cospherical_cells(Delaunay_candidates<GT, D>& result) const
+  typedef std::array<Local_id, D + 1> Cell_ids;
+
+  Cell_ids sorted_ids(const Cell& c, int size) const
   {
-    std::vector<std::pair<Cell, Cell>> same_sphere;
-    for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c) {
-      const Cell ch = c;
+    Cell_ids ids{};
+    for(int i = 0; i < size; ++i) ids[i] = Local_id(c->vertex(i)->info());
+    std::sort(ids.begin(), ids.begin() + size);
+    return ids;
+  }
+
+  // Does `s` lie on the circumsphere of the cell with vertex ids `ids`?
+  bool on_sphere(const std::uint32_t* ids, const Point& s) const
+  {
+    if constexpr(D == 2)
+      return Tools::cocircular(gt_, points_[ids[0]], points_[ids[1]], points_[ids[2]], s);
+    else
+      return Tools::cospherical(gt_, points_[ids[0]], points_[ids[1]], points_[ids[2]], points_[ids[3]], s);
+  }
+
+  // Groups the cells whose circumspheres coincide: each group is one cell of the Delaunay
+  // subdivision. The cells of a group are connected through their shared facets, and two
+  // adjacent cells share their sphere iff the far vertex of one lies on the sphere of the other.
+  // With `buckets`, only adjacent cells of a common circumcentre bucket are tested, plus every
+  // neighbour of the cells the buckets refused: every facet inside a group is tested that way,
+  // since the cells of a group that the buckets accept all share a bucket. Without (kernels
+  // other than filtered doubles), every interior facet is tested.
+  void cospherical_cells(Delaunay_candidates<GT, D>& result, const std::vector<std::uint32_t>& cell_ids,
+                         Circumcenter_buckets<D>* buckets, const std::vector<Cell>& refused) const
+  {
+    std::vector<std::pair<Cell_ids, Cell_ids>> same_sphere;
+    auto ids_of = [&](std::uint32_t k) {
+      Cell_ids ids;
+      std::copy(cell_ids.begin() + std::size_t(k) * (D + 1), cell_ids.begin() + std::size_t(k + 1) * (D + 1), ids.begin());
+      std::sort(ids.begin(), ids.end());
+      return ids;
+    };
+    if(buckets != nullptr) {
+      // adjacent cells of a bucket: equal facets, i.e. equal ids once one vertex is left out
+      std::vector<std::pair<std::array<Local_id, D>, std::uint32_t>> facets;
+      buckets->for_each_shared_bucket([&](const std::uint32_t* cells, std::size_t size) {
+        facets.clear();
+        for(std::size_t c = 0; c < size; ++c) {
+          const Cell_ids ids = ids_of(cells[c]);
+          for(int skip = 0; skip <= D; ++skip) {
+            std::array<Local_id, D> f;
+            for(int i = 0, j = 0; i <= D; ++i)
+              if(i != skip) f[j++] = ids[i];
+            facets.emplace_back(f, cells[c]);
+          }
+        }
+        std::sort(facets.begin(), facets.end());
+        for(std::size_t f = 0; f + 1 < facets.size(); ++f) {
+          if(facets[f].first != facets[f + 1].first || facets[f].second == facets[f + 1].second) continue;
+          const Cell_ids a = ids_of(facets[f].second), b = ids_of(facets[f + 1].second);
+          Local_id far = b[0]; // the vertex of b that a lacks
+          for(Local_id v : b)
+            if(!std::binary_search(a.begin(), a.end(), v)) far = v;
+          if(on_sphere(cell_ids.data() + std::size_t(facets[f].second) * (D + 1), points_[far]))
+            same_sphere.emplace_back(a, b);
+        }
+      });
+    }
+    auto test_neighbors = [&](const Cell& ch, bool once) {
+      std::uint32_t ids[D + 1];
+      for(int i = 0; i <= D; ++i) ids[i] = id_of(ch, i);
       for(int i = 0; i <= D; ++i) {
         const Cell n = ch->neighbor(i);
-        if(dt_.is_infinite(n) || !(ch < n)) continue;
-        const Point& s = n->vertex(n->index(ch))->point();
-        bool on_sphere;
-        if constexpr(D == 2)
-          on_sphere = Tools::cocircular(gt_, ch->vertex(0)->point(), ch->vertex(1)->point(),
-                                        ch->vertex(2)->point(), s);
-        else
-          on_sphere = Tools::cospherical(gt_, ch->vertex(0)->point(), ch->vertex(1)->point(),
-                                         ch->vertex(2)->point(), ch->vertex(3)->point(), s);
-        if(on_sphere) same_sphere.emplace_back(ch, n);
+        if(dt_.is_infinite(n) || (once && !(ch < n))) continue;
+        if(on_sphere(ids, points_[id_of(n, n->index(ch))]))
+          same_sphere.emplace_back(sorted_ids(ch, D + 1), sorted_ids(n, D + 1));
       }
+    };
+    if(buckets != nullptr) {
+      for(const Cell& ch : refused) test_neighbors(ch, false);
+    } else {
+      for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c) test_neighbors(c, true);
     }
     groups_from_pairs(same_sphere, D + 1, result);
   }
@@ -284,7 +411,7 @@ private:
   // The same for a 3D triangulation of coplanar points, whose cells are triangles.
   void cocircular_facets(Delaunay_candidates<GT, D>& result) const
   {
-    std::vector<std::pair<Cell, Cell>> same_circle;
+    std::vector<std::pair<Cell_ids, Cell_ids>> same_circle;
     for(auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f) {
       const Cell ch = f->first;
       for(int i = 0; i < 3; ++i) {
@@ -293,21 +420,32 @@ private:
         const Point& s = n->vertex(n->index(ch))->point();
         if(Tools::coplanar_cocircular(gt_, ch->vertex(0)->point(), ch->vertex(1)->point(),
                                       ch->vertex(2)->point(), s))
-          same_circle.emplace_back(ch, n);
+          same_circle.emplace_back(sorted_ids(ch, 3), sorted_ids(n, 3));
       }
     }
     groups_from_pairs(same_circle, 3, result);
   }
 
-  void groups_from_pairs(const std::vector<std::pair<Cell, Cell>>& pairs, int vertices_per_cell,
+  // Cells are named by their sorted vertex ids (unused trailing entries zero: triangles in 3D).
+  struct Cell_ids_hash
+  {
+    std::size_t operator()(const Cell_ids& ids) const
+    {
+      std::uint64_t h = 0;
+      for(Local_id v : ids) h = (h ^ v) * 0x9E3779B97F4A7C15ull;
+      return std::size_t(h ^ (h >> 29));
+    }
+  };
+
+  void groups_from_pairs(const std::vector<std::pair<Cell_ids, Cell_ids>>& pairs, int vertices_per_cell,
                          Delaunay_candidates<GT, D>& result) const
   {
     if(pairs.empty()) return;
-    std::map<Cell, std::size_t> index;
-    std::vector<Cell> cells;
-    auto id = [&](const Cell& c) {
+    std::unordered_map<Cell_ids, std::size_t, Cell_ids_hash> index;
+    std::vector<const Cell_ids*> cells;
+    auto id = [&](const Cell_ids& c) {
       auto it = index.emplace(c, cells.size());
-      if(it.second) cells.push_back(c);
+      if(it.second) cells.push_back(&it.first->first);
       return it.first->second;
     };
     std::vector<std::pair<std::size_t, std::size_t>> links;
@@ -317,13 +455,30 @@ private:
     std::map<std::size_t, std::vector<Local_id>> groups;
     for(std::size_t k = 0; k < cells.size(); ++k) {
       auto& g = groups[uf.find(k)];
-      for(int i = 0; i < vertices_per_cell; ++i) g.push_back(Local_id(cells[k]->vertex(i)->info()));
+      g.insert(g.end(), cells[k]->begin(), cells[k]->begin() + vertices_per_cell);
     }
     for(auto& g : groups) {
       std::sort(g.second.begin(), g.second.end());
       g.second.erase(std::unique(g.second.begin(), g.second.end()), g.second.end());
       result.cospherical_groups.push_back(std::move(g.second));
     }
+  }
+
+  // The lower corner and the largest side of the points' bounding box.
+  std::pair<std::array<double, D>, double> bounding_box() const
+  {
+    std::array<double, D> lo, hi;
+    lo.fill(std::numeric_limits<double>::infinity());
+    hi.fill(-std::numeric_limits<double>::infinity());
+    for(const Point& p : points_)
+      for(int i = 0; i < D; ++i) {
+        const double x = CGAL::to_double(p.cartesian(i));
+        lo[i] = (std::min)(lo[i], x);
+        hi[i] = (std::max)(hi[i], x);
+      }
+    double extent = 0;
+    for(int i = 0; i < D; ++i) extent = (std::max)(extent, hi[i] - lo[i]);
+    return {lo, extent};
   }
 
   auto finite_cells_begin() const

@@ -114,12 +114,20 @@ public:
   int gabriel_from_squared_lengths(double pq, double pv, double qv) const
   {
     if(!squared_lengths_safe(pq, pv, qv)) return -1;
+    return gabriel_from_safe_squared_lengths(pq, pv, qv);
+  }
+
+  // The same without the range check, for callers that check each length once
+  // (`squared_length_safe()`); computed without branches.
+  static int gabriel_from_safe_squared_lengths(double pq, double pv, double qv)
+  {
     const double value = pv + qv - pq; // sign of (v-p).(v-q)
     const double bound = 2e-15 * (pv + qv + pq);
-    if(value > bound) return 0;
-    if(value < -bound) return 1;
-    return -1;
+    const bool kill = value < -bound, keep = value > bound;
+    return int(kill) - int(!kill & !keep);
   }
+
+  static bool squared_length_safe(double a) { return a > 1e-280 && a < 1e280; }
 
   int lune_from_squared_lengths(double pq, double pv, double qv) const
   {
@@ -137,7 +145,7 @@ public:
 private:
   static bool squared_lengths_safe(double a, double b, double c)
   {
-    return a > 1e-280 && b > 1e-280 && c > 1e-280 && a < 1e280 && b < 1e280 && c < 1e280;
+    return squared_length_safe(a) && squared_length_safe(b) && squared_length_safe(c);
   }
 
   // Certified sign of beta (v-a).(b-a) - |v-a|^2: +1 or -1, or 0 when the filter cannot decide.

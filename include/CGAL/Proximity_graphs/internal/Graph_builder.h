@@ -14,6 +14,7 @@
 #include <CGAL/Proximity_graphs/internal/Delaunay_candidates.h>
 #include <CGAL/Proximity_graphs/internal/Edge_sorting.h>
 #include <CGAL/Proximity_graphs/internal/Exact_tests.h>
+#include <CGAL/Proximity_graphs/internal/Memory_hints.h>
 #include <CGAL/Proximity_graphs/internal/kruskal.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
 
@@ -55,6 +56,7 @@ public:
   {
     const auto cand = candidates(nullptr, nullptr, false);
     std::vector<Local_edge> edges;
+    reserve_on_huge_pages(edges, cand.neighbors.size());
     cand.for_each_edge([&](Local_id i, Local_id j, std::uint8_t) { edges.emplace_back(i, j); });
     return to_input_edges(edges);
   }
@@ -65,6 +67,7 @@ public:
   {
     const auto cand = candidates(nullptr, nullptr, true);
     std::vector<Local_edge> edges;
+    reserve_on_huge_pages(edges, cand.neighbors.size());
     cand.for_each_edge([&](Local_id i, Local_id j, std::uint8_t) { edges.emplace_back(i, j); });
     for(const Local_edge& e : group_pairs(cand)) edges.push_back(e);
     return to_input_edges(edges);
@@ -81,6 +84,7 @@ public:
     const bool open = (policy == Neighborhood::open);
     const auto cand = candidates(&tests, nullptr, open);
     std::vector<Local_edge> decided, to_search;
+    reserve_on_huge_pages(cand.full_dimensional ? decided : to_search, cand.neighbors.size());
     cand.for_each_edge([&](Local_id i, Local_id j, std::uint8_t f) {
       if(!cand.full_dimensional) to_search.emplace_back(i, j);
       else if(!(f & killed_by_ball)) decided.emplace_back(i, j);
