@@ -155,7 +155,8 @@ public:
     return true;
   }
 
-  // Calls `f(cells, size)` for each bucket holding at least two cells (cell indices, ascending).
+  // Calls `f(cells, size)` for each bucket holding at least two cells (cell indices, ascending,
+  // distinct).
   template <class F>
   void for_each_shared_bucket(const F& f)
   {
@@ -167,8 +168,9 @@ public:
       if(b - a >= 2) {
         cells.clear();
         for(std::size_t k = a; k < b; ++k) cells.push_back(std::uint32_t(records_[k]));
-        std::sort(cells.begin(), cells.end());
-        f(cells.data(), cells.size());
+        std::sort(cells.begin(), cells.end()); // a cell in several cubes may meet itself
+        cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+        if(cells.size() >= 2) f(cells.data(), cells.size());
       }
       a = b;
     }

@@ -171,9 +171,10 @@ private:
     constexpr std::uint32_t empty = 0xffffffffu; // key 2^30 - 1: never an id
     std::uint32_t* out = first;
     if(count <= 96) {
-      // at most half full: 2^bits >= 2 count
+      // 2^bits > count, so a free slot always remains; an edge has about five copies (one per
+      // cell around it), so the table is typically a fifth full
       int bits = 4;
-      while((std::size_t(1) << bits) < 2 * count) ++bits;
+      while((std::size_t(1) << bits) <= count) ++bits;
       const std::uint32_t mask = (std::uint32_t(1) << bits) - 1;
       std::uint32_t table[256];
       std::fill(table, table + mask + 1, empty);
@@ -217,17 +218,31 @@ private:
         buckets.emplace(box.first, box.second, cell_bound);
       }
     std::vector<Cell> refused; // cells the buckets refused: tested against their neighbours
+    // The circumcentres are computed in batches, apart from the pointer chasing, which then
+    // overlaps its memory waits better (1.5x faster measured).
+    constexpr int batch = 128;
+    std::array<double, D> batch_points[batch][D + 1];
+    Cell batch_cells[batch];
+    int in_batch = 0;
+    std::uint32_t batch_first = 0;
+    auto flush = [&]() {
+      if constexpr(Exact_tests<GT, D>::has_squared_length_filter)
+        for(int b = 0; b < in_batch; ++b)
+          if(!buckets->add(batch_first + b, batch_points[b])) refused.push_back(batch_cells[b]);
+      batch_first += in_batch;
+      in_batch = 0;
+    };
     for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c) {
-      const std::uint32_t k = std::uint32_t(cell_ids.size() / (D + 1));
       for(int i = 0; i <= D; ++i) cell_ids.push_back(std::uint32_t(c->vertex(i)->info()));
       if constexpr(Exact_tests<GT, D>::has_squared_length_filter)
         if(buckets) {
-          std::array<double, D> p[D + 1];
           for(int i = 0; i <= D; ++i)
-            for(int j = 0; j < D; ++j) p[i][j] = c->vertex(i)->point().cartesian(j);
-          if(!buckets->add(k, p)) refused.push_back(c);
+            for(int j = 0; j < D; ++j) batch_points[in_batch][i][j] = c->vertex(i)->point().cartesian(j);
+          batch_cells[in_batch] = c;
+          if(++in_batch == batch) flush();
         }
     }
+    if(buckets) flush();
     const std::size_t number_of_cells = cell_ids.size() / (D + 1);
     if(groups_) cospherical_cells(result, cell_ids, buckets ? &*buckets : nullptr, refused);
     buckets.reset();
@@ -328,16 +343,6 @@ private:
     result.flags.assign(result.neighbors.size(), 0);
   }
 
-  typedef std::array<Local_id, D + 1> Cell_ids;
-
-  Cell_ids sorted_ids(const Cell& c, int size) const
-  {
-    Cell_ids ids{};
-    for(int i = 0; i < size; ++i) ids[i] = Local_id(c->vertex(i)->info());
-    std::sort(ids.begin(), ids.begin() + size);
-    return ids;
-  }
-
   // Does `s` lie on the circumsphere of the cell with vertex ids `ids`?
   bool on_sphere(const std::uint32_t* ids, const Point& s) const
   {
@@ -345,6 +350,35 @@ private:
       return Tools::cocircular(gt_, points_[ids[0]], points_[ids[1]], points_[ids[2]], s);
     else
       return Tools::cospherical(gt_, points_[ids[0]], points_[ids[1]], points_[ids[2]], points_[ids[3]], s);
+  }
+
+  // Cells are numbered in the order of the finite cell (or facet) iterator.
+  typedef std::pair<std::uint32_t, std::uint32_t> Cell_link;
+
+  struct Cell_hash
+  {
+    std::size_t operator()(const Cell& c) const { return std::hash<const void*>()(static_cast<const void*>(&*c)); }
+  };
+
+  // Numbers of the cells of `links` (pairs of handles): one pass over the cells. `cells_begin`
+  // and `cells_end` give the cells in the numbering order.
+  template <class Iterator>
+  static std::vector<Cell_link> numbered(const std::vector<std::pair<Cell, Cell>>& links, Iterator cells_begin, Iterator cells_end)
+  {
+    std::vector<Cell_link> result;
+    if(links.empty()) return result;
+    std::unordered_map<Cell, std::uint32_t, Cell_hash> number;
+    for(const auto& l : links) {
+      number.emplace(l.first, 0);
+      number.emplace(l.second, 0);
+    }
+    std::uint32_t k = 0;
+    for(Iterator c = cells_begin; c != cells_end; ++c, ++k) {
+      const auto it = number.find(Cell(c));
+      if(it != number.end()) it->second = k;
+    }
+    for(const auto& l : links) result.emplace_back(number[l.first], number[l.second]);
+    return result;
   }
 
   // Groups the cells whose circumspheres coincide: each group is one cell of the Delaunay
@@ -357,20 +391,16 @@ private:
   void cospherical_cells(Delaunay_candidates<GT, D>& result, const std::vector<std::uint32_t>& cell_ids,
                          Circumcenter_buckets<D>* buckets, const std::vector<Cell>& refused) const
   {
-    std::vector<std::pair<Cell_ids, Cell_ids>> same_sphere;
-    auto ids_of = [&](std::uint32_t k) {
-      Cell_ids ids;
-      std::copy(cell_ids.begin() + std::size_t(k) * (D + 1), cell_ids.begin() + std::size_t(k + 1) * (D + 1), ids.begin());
-      std::sort(ids.begin(), ids.end());
-      return ids;
-    };
+    std::vector<Cell_link> links;
     if(buckets != nullptr) {
       // adjacent cells of a bucket: equal facets, i.e. equal ids once one vertex is left out
       std::vector<std::pair<std::array<Local_id, D>, std::uint32_t>> facets;
       buckets->for_each_shared_bucket([&](const std::uint32_t* cells, std::size_t size) {
         facets.clear();
         for(std::size_t c = 0; c < size; ++c) {
-          const Cell_ids ids = ids_of(cells[c]);
+          std::array<Local_id, D + 1> ids;
+          std::copy(cell_ids.begin() + std::size_t(cells[c]) * (D + 1), cell_ids.begin() + std::size_t(cells[c] + 1) * (D + 1), ids.begin());
+          std::sort(ids.begin(), ids.end());
           for(int skip = 0; skip <= D; ++skip) {
             std::array<Local_id, D> f;
             for(int i = 0, j = 0; i <= D; ++i)
@@ -380,24 +410,24 @@ private:
         }
         std::sort(facets.begin(), facets.end());
         for(std::size_t f = 0; f + 1 < facets.size(); ++f) {
-          if(facets[f].first != facets[f + 1].first || facets[f].second == facets[f + 1].second) continue;
-          const Cell_ids a = ids_of(facets[f].second), b = ids_of(facets[f + 1].second);
+          if(facets[f].first != facets[f + 1].first) continue;
+          const std::uint32_t* a = cell_ids.data() + std::size_t(facets[f].second) * (D + 1);
+          const std::uint32_t* b = cell_ids.data() + std::size_t(facets[f + 1].second) * (D + 1);
           Local_id far = b[0]; // the vertex of b that a lacks
-          for(Local_id v : b)
-            if(!std::binary_search(a.begin(), a.end(), v)) far = v;
-          if(on_sphere(cell_ids.data() + std::size_t(facets[f].second) * (D + 1), points_[far]))
-            same_sphere.emplace_back(a, b);
+          for(int i = 0; i <= D; ++i)
+            if(std::find(a, a + D + 1, b[i]) == a + D + 1) far = b[i];
+          if(on_sphere(a, points_[far])) links.emplace_back(facets[f].second, facets[f + 1].second);
         }
       });
     }
+    std::vector<std::pair<Cell, Cell>> handle_links;
     auto test_neighbors = [&](const Cell& ch, bool once) {
       std::uint32_t ids[D + 1];
       for(int i = 0; i <= D; ++i) ids[i] = id_of(ch, i);
       for(int i = 0; i <= D; ++i) {
         const Cell n = ch->neighbor(i);
         if(dt_.is_infinite(n) || (once && !(ch < n))) continue;
-        if(on_sphere(ids, points_[id_of(n, n->index(ch))]))
-          same_sphere.emplace_back(sorted_ids(ch, D + 1), sorted_ids(n, D + 1));
+        if(on_sphere(ids, points_[id_of(n, n->index(ch))])) handle_links.emplace_back(ch, n);
       }
     };
     if(buckets != nullptr) {
@@ -405,62 +435,73 @@ private:
     } else {
       for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c) test_neighbors(c, true);
     }
-    groups_from_pairs(same_sphere, D + 1, result);
+    for(const Cell_link& l : numbered(handle_links, finite_cells_begin(), finite_cells_end())) links.push_back(l);
+    groups_from_links(links, cell_ids, D + 1, result);
   }
 
   // The same for a 3D triangulation of coplanar points, whose cells are triangles.
   void cocircular_facets(Delaunay_candidates<GT, D>& result) const
   {
-    std::vector<std::pair<Cell_ids, Cell_ids>> same_circle;
+    std::vector<std::pair<Cell, Cell>> same_circle;
+    std::vector<std::uint32_t> facet_ids;
     for(auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f) {
       const Cell ch = f->first;
+      for(int i = 0; i < 3; ++i) facet_ids.push_back(id_of(ch, i));
       for(int i = 0; i < 3; ++i) {
         const Cell n = ch->neighbor(i);
         if(dt_.is_infinite(n) || !(ch < n)) continue;
         const Point& s = n->vertex(n->index(ch))->point();
         if(Tools::coplanar_cocircular(gt_, ch->vertex(0)->point(), ch->vertex(1)->point(),
                                       ch->vertex(2)->point(), s))
-          same_circle.emplace_back(sorted_ids(ch, 3), sorted_ids(n, 3));
+          same_circle.emplace_back(ch, n);
       }
     }
-    groups_from_pairs(same_circle, 3, result);
+    // the facet iterator of a flat 3D triangulation visits each triangle once, as (cell, 3)
+    std::vector<Cell_link> links;
+    if(!same_circle.empty()) {
+      std::unordered_map<Cell, std::uint32_t, Cell_hash> number;
+      std::uint32_t k = 0;
+      for(auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f, ++k) number.emplace(f->first, k);
+      for(const auto& l : same_circle) links.emplace_back(number[l.first], number[l.second]);
+    }
+    groups_from_links(links, facet_ids, 3, result);
   }
 
-  // Cells are named by their sorted vertex ids (unused trailing entries zero: triangles in 3D).
-  struct Cell_ids_hash
+  // The vertex sets of the connected components of `links`; cell k has the vertex ids
+  // `ids[k * size .. (k + 1) * size)`.
+  static void groups_from_links(const std::vector<Cell_link>& links, const std::vector<std::uint32_t>& ids, int size,
+                                Delaunay_candidates<GT, D>& result)
   {
-    std::size_t operator()(const Cell_ids& ids) const
-    {
-      std::uint64_t h = 0;
-      for(Local_id v : ids) h = (h ^ v) * 0x9E3779B97F4A7C15ull;
-      return std::size_t(h ^ (h >> 29));
+    if(links.empty()) return;
+    // the cells involved, numbered 0..count-1
+    std::vector<std::uint32_t> cells;
+    cells.reserve(2 * links.size());
+    for(const Cell_link& l : links) {
+      cells.push_back(l.first);
+      cells.push_back(l.second);
     }
-  };
-
-  void groups_from_pairs(const std::vector<std::pair<Cell_ids, Cell_ids>>& pairs, int vertices_per_cell,
-                         Delaunay_candidates<GT, D>& result) const
-  {
-    if(pairs.empty()) return;
-    std::unordered_map<Cell_ids, std::size_t, Cell_ids_hash> index;
-    std::vector<const Cell_ids*> cells;
-    auto id = [&](const Cell_ids& c) {
-      auto it = index.emplace(c, cells.size());
-      if(it.second) cells.push_back(&it.first->first);
-      return it.first->second;
-    };
-    std::vector<std::pair<std::size_t, std::size_t>> links;
-    for(const auto& p : pairs) links.emplace_back(id(p.first), id(p.second));
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    auto index = [&](std::uint32_t k) { return std::size_t(std::lower_bound(cells.begin(), cells.end(), k) - cells.begin()); };
     Union_find uf(cells.size());
-    for(const auto& l : links) uf.unite(l.first, l.second);
-    std::map<std::size_t, std::vector<Local_id>> groups;
-    for(std::size_t k = 0; k < cells.size(); ++k) {
-      auto& g = groups[uf.find(k)];
-      g.insert(g.end(), cells[k]->begin(), cells[k]->begin() + vertices_per_cell);
+    for(const Cell_link& l : links) uf.unite(index(l.first), index(l.second));
+    // cells by component (a counting sort on the root), then each component's vertices
+    std::vector<std::size_t> root(cells.size()), start(cells.size() + 1, 0);
+    for(std::size_t c = 0; c < cells.size(); ++c) ++start[(root[c] = uf.find(c)) + 1];
+    for(std::size_t c = 0; c < cells.size(); ++c) start[c + 1] += start[c];
+    std::vector<std::uint32_t> by_component(cells.size());
+    {
+      std::vector<std::size_t> next(start.begin(), start.end() - 1);
+      for(std::size_t c = 0; c < cells.size(); ++c) by_component[next[root[c]]++] = cells[c];
     }
-    for(auto& g : groups) {
-      std::sort(g.second.begin(), g.second.end());
-      g.second.erase(std::unique(g.second.begin(), g.second.end()), g.second.end());
-      result.cospherical_groups.push_back(std::move(g.second));
+    for(std::size_t r = 0; r < cells.size(); ++r) {
+      if(start[r + 1] == start[r]) continue;
+      std::vector<Local_id> group;
+      for(std::size_t c = start[r]; c < start[r + 1]; ++c)
+        group.insert(group.end(), ids.begin() + std::size_t(by_component[c]) * size, ids.begin() + std::size_t(by_component[c] + 1) * size);
+      std::sort(group.begin(), group.end());
+      group.erase(std::unique(group.begin(), group.end()), group.end());
+      result.cospherical_groups.push_back(std::move(group));
     }
   }
 
