@@ -124,8 +124,8 @@ public:
     Coords center;
     double error;
     if(!Approximate_circumcenter<D>::compute(p, center, error)) return false;
-    // Twice the bound also covers the rounding of center -/+ bound (the bound is at least
-    // 4 ulp of the centre).
+    // Twice the bound also covers the rounding of center -/+ bound: that rounding is half an
+    // ulp, and the bound is at least 2.7 ulp of every centre coordinate.
     error *= 2;
     std::int64_t first[D], count[D];
     bool single = true;
