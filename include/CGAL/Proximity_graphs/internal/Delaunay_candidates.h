@@ -359,10 +359,10 @@ private:
     std::size_t operator()(const Cell& c) const { return std::hash<const void*>()(static_cast<const void*>(&*c)); }
   };
 
-  // Numbers of the cells of `links` (pairs of handles): one pass over the cells. `cells_begin`
-  // and `cells_end` give the cells in the numbering order.
-  template <class Iterator>
-  static std::vector<Cell_link> numbered(const std::vector<std::pair<Cell, Cell>>& links, Iterator cells_begin, Iterator cells_end)
+  // Numbers of the cells of `links` (pairs of handles): one pass over the cells.
+  // `for_each_cell(f)` calls `f(cell)` for every cell in the numbering order.
+  template <class For_each_cell>
+  static std::vector<Cell_link> numbered(const std::vector<std::pair<Cell, Cell>>& links, const For_each_cell& for_each_cell)
   {
     std::vector<Cell_link> result;
     if(links.empty()) return result;
@@ -372,10 +372,11 @@ private:
       number.emplace(l.second, 0);
     }
     std::uint32_t k = 0;
-    for(Iterator c = cells_begin; c != cells_end; ++c, ++k) {
-      const auto it = number.find(Cell(c));
+    for_each_cell([&](const Cell& c) {
+      const auto it = number.find(c);
       if(it != number.end()) it->second = k;
-    }
+      ++k;
+    });
     for(const auto& l : links) result.emplace_back(number[l.first], number[l.second]);
     return result;
   }
@@ -434,7 +435,10 @@ private:
     } else {
       for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c) test_neighbors(c, true);
     }
-    for(const Cell_link& l : numbered(handle_links, finite_cells_begin(), finite_cells_end())) links.push_back(l);
+    const auto cells = [&](const auto& f) {
+      for(auto c = finite_cells_begin(); c != finite_cells_end(); ++c) f(Cell(c));
+    };
+    for(const Cell_link& l : numbered(handle_links, cells)) links.push_back(l);
     groups_from_links(links, cell_ids, D + 1, result);
   }
 
@@ -456,14 +460,10 @@ private:
       }
     }
     // the facet iterator of a flat 3D triangulation visits each triangle once, as (cell, 3)
-    std::vector<Cell_link> links;
-    if(!same_circle.empty()) {
-      std::unordered_map<Cell, std::uint32_t, Cell_hash> number;
-      std::uint32_t k = 0;
-      for(auto f = dt_.finite_facets_begin(); f != dt_.finite_facets_end(); ++f, ++k) number.emplace(f->first, k);
-      for(const auto& l : same_circle) links.emplace_back(number[l.first], number[l.second]);
-    }
-    groups_from_links(links, facet_ids, 3, result);
+    const auto triangles = [&](const auto& f) {
+      for(auto t = dt_.finite_facets_begin(); t != dt_.finite_facets_end(); ++t) f(t->first);
+    };
+    groups_from_links(numbered(same_circle, triangles), facet_ids, 3, result);
   }
 
   // The vertex sets of the connected components of `links`; cell k has the vertex ids
