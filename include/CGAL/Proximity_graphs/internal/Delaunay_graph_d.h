@@ -18,6 +18,7 @@
 #include <CGAL/Delaunay_triangulation.h>
 #include <CGAL/Dimension.h>
 #include <CGAL/Spatial_sort_traits_adapter_d.h>
+#include <CGAL/spatial_sort.h>
 #include <CGAL/Triangulation_data_structure.h>
 #include <CGAL/Triangulation_full_cell.h>
 #include <CGAL/Triangulation_vertex.h>

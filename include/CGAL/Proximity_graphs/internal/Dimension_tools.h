@@ -17,10 +17,10 @@
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
-#include <CGAL/spatial_sort.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -46,16 +46,20 @@ struct Dimension_tools<GT, 2>
   typedef CGAL::Delaunay_triangulation_2<GT, Tds> Triangulation;
   typedef typename Triangulation::Face_handle Cell_handle;
 
-  // Orders ids along a Hilbert curve (`brio`: CGAL's biased randomized insertion order, rounds
-  // of Hilbert-sorted random subsets, which builds a triangulation faster than one curve).
-  static void spatial_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts, bool brio)
+  // The rounds of CGAL's biased randomized insertion order in this dimension (the defaults of
+  // CGAL::spatial_sort): each round is a fraction `brio_ratio` of what is left, down to
+  // `brio_last_round` points.
+  static constexpr double brio_ratio = 0.25;
+  static constexpr std::size_t brio_last_round = 16;
+
+  // Orders ids along a Hilbert curve (median policy, as CGAL's spatial sort).
+  static void hilbert_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts)
   {
     if(ids.size() < 2) return; // (make_property_map needs a non-empty vector)
     typedef typename CGAL::Pointer_property_map<Point>::const_type Map;
     CGAL::Spatial_sort_traits_adapter_2<GT, Map> traits(CGAL::make_property_map(pts), gt);
     std::vector<std::size_t> keys(ids.begin(), ids.end()); // the adapter's key type
-    if(brio) CGAL::spatial_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
-    else CGAL::hilbert_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
+    CGAL::hilbert_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
     std::copy(keys.begin(), keys.end(), ids.begin());
   }
 
@@ -87,16 +91,20 @@ struct Dimension_tools<GT, 3>
   typedef CGAL::Delaunay_triangulation_3<GT, Tds> Triangulation;
   typedef typename Triangulation::Cell_handle Cell_handle;
 
-  // Orders ids along a Hilbert curve (`brio`: CGAL's biased randomized insertion order, rounds
-  // of Hilbert-sorted random subsets, which builds a triangulation faster than one curve).
-  static void spatial_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts, bool brio)
+  // The rounds of CGAL's biased randomized insertion order in this dimension (the defaults of
+  // CGAL::spatial_sort): each round is a fraction `brio_ratio` of what is left, down to
+  // `brio_last_round` points.
+  static constexpr double brio_ratio = 0.125;
+  static constexpr std::size_t brio_last_round = 64;
+
+  // Orders ids along a Hilbert curve (median policy, as CGAL's spatial sort).
+  static void hilbert_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts)
   {
     if(ids.size() < 2) return; // (make_property_map needs a non-empty vector)
     typedef typename CGAL::Pointer_property_map<Point>::const_type Map;
     CGAL::Spatial_sort_traits_adapter_3<GT, Map> traits(CGAL::make_property_map(pts), gt);
     std::vector<std::size_t> keys(ids.begin(), ids.end()); // the adapter's key type
-    if(brio) CGAL::spatial_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
-    else CGAL::hilbert_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
+    CGAL::hilbert_sort(keys.begin(), keys.end(), traits, CGAL::Hilbert_sort_median_policy());
     std::copy(keys.begin(), keys.end(), ids.begin());
   }
 

@@ -190,7 +190,7 @@ OutputIterator graph_of_triangulation(const Triangulation& dt, Graph_kind kind, 
     points[v->info()] = v->point();
     ids.push_back(Local_id(v->info()));
   }
-  Dimension_tools<GT, D>::spatial_sort(gt, ids, points, false); // for the search structure
+  Dimension_tools<GT, D>::hilbert_sort(gt, ids, points); // for the search structure
   const Graph_builder<ConcurrencyTag, GT, D, Triangulation> builder(gt, dt, points, input_index, ids);
   for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), beta)) *out++ = e;
   return out;

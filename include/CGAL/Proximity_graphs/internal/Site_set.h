@@ -18,7 +18,9 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -48,11 +50,45 @@ bool has_finite_coordinates(const Point& p)
   return true;
 }
 
+// The order in which to insert `n` points already sorted along a Hilbert curve: CGAL's biased
+// randomized insertion order (rounds of random subsets, each swept along the curve, the small
+// rounds first), built from the one curve: a random subsequence of a Hilbert order is an order of
+// that subset along the same curve, so the rounds need not be sorted again as CGAL::spatial_sort
+// does (measured as fast to insert, and one sort of n points less). Returns positions on the
+// curve; fixed seed, so the result is deterministic.
+template <class Tools>
+std::vector<Local_id> biased_randomized_order(std::size_t n)
+{
+  // CGAL's Multiscale_sort: the prefix of length n*ratio is done first, recursively, until a
+  // prefix is shorter than brio_last_round; prefix[] holds those lengths, n first
+  std::vector<std::size_t> prefix{n};
+  while(prefix.back() >= Tools::brio_last_round)
+    prefix.push_back(std::size_t(double(prefix.back()) * Tools::brio_ratio));
+  const std::size_t rounds = prefix.size();
+  CGAL_assertion(rounds < 256);
+  std::vector<unsigned char> round_of(n); // round of each position, in blocks before the shuffle
+  std::size_t k = 0;
+  for(std::size_t r = 0; r < rounds; ++r)
+    for(; k < prefix[rounds - 1 - r]; ++k) round_of[k] = (unsigned char)r;
+  std::mt19937 random(0x5eed);               // Fisher-Yates with a generator the standard fixes,
+  for(std::size_t i = n; i > 1; --i)         // so that every platform makes the same order
+    std::swap(round_of[i - 1], round_of[std::size_t(random()) % i]);
+
+  std::vector<std::size_t> start(rounds + 1, 0); // counting sort by round, stable along the curve
+  for(unsigned char r : round_of) ++start[std::size_t(r) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Local_id> order(n);
+  for(std::size_t position = 0; position < n; ++position)
+    order[start[round_of[position]]++] = Local_id(position);
+  return order;
+}
+
 // Reads the range through the point map, rejects non-finite coordinates, and triangulates the
-// points in CGAL's spatial-sort order (measured 20% faster to insert than one Hilbert curve; its
-// shuffle has a fixed seed, so the result is deterministic), each insertion hinted by the previous
-// vertex. The triangulation's exact point location finds coincident points: they form one site,
-// recorded under the lowest input index of the group.
+// points. The sites are numbered along one Hilbert curve (the filters look points up by id, cell
+// after cell, and neighbouring ids are then neighbouring points); the insertion follows the biased
+// randomized order made from that curve, each insertion hinted by the previous vertex. The
+// triangulation's exact point location finds coincident points: they form one site, recorded
+// under the lowest input index of the group.
 template <class GT, int D, class PointRange, class PointMap>
 Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap point_map, const GT& gt,
                                            Duplicates_policy policy,
@@ -63,54 +99,71 @@ Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap poi
   typedef typename Tools::Triangulation::Vertex_handle Vertex_handle;
 
   Site_set<GT, D> sites;
-  std::vector<Point> all;
+  std::vector<Point> along_curve; // the input points, first in input order, then along the curve
   for(const auto& item : range) {
     const Point& p = get(point_map, item);
     if(!has_finite_coordinates<Point, D>(p))
-      throw Invalid_input("point " + std::to_string(all.size()) + " has a coordinate that is not finite",
-                          all.size());
-    all.push_back(p);
+      throw Invalid_input("point " + std::to_string(along_curve.size()) + " has a coordinate that is not finite",
+                          along_curve.size());
+    along_curve.push_back(p);
   }
-  const std::size_t n = all.size();
+  const std::size_t n = along_curve.size();
   sites.number_of_points = n;
   if(n >= std::size_t((std::numeric_limits<Local_id>::max)()) / 4)
     throw Invalid_input("too many points: at most " +
                         std::to_string((std::numeric_limits<Local_id>::max)() / 4 - 1) + " are supported");
 
-  std::vector<Local_id> order(n);
-  std::iota(order.begin(), order.end(), Local_id(0));
-  Tools::spatial_sort(gt, order, all, true);
+  std::vector<Local_id> input_at(n); // position on the curve -> input index
+  std::iota(input_at.begin(), input_at.end(), Local_id(0));
+  Tools::hilbert_sort(gt, input_at, along_curve);
+  {
+    std::vector<Point> sorted(n);
+    for(std::size_t k = 0; k < n; ++k) sorted[k] = along_curve[input_at[k]];
+    along_curve.swap(sorted);
+  }
 
-  std::vector<std::vector<std::size_t>> members; // local id -> the other input indices of its group
-  sites.points.reserve(n);
-  sites.input_index.reserve(n);
+  // Insert; a vertex's info is the curve position of the first point inserted there.
+  std::vector<unsigned char> is_site(n, 0);
+  std::vector<std::pair<Local_id, Local_id>> repeats; // (curve position of the site, input index)
   Vertex_handle hint;
-  for(Local_id input : order) {
+  for(Local_id position : biased_randomized_order<Tools>(n)) {
     const std::size_t before = dt.number_of_vertices();
     if constexpr(D == 2) {
       typename Tools::Cell_handle face;
       if(hint != nullptr) face = hint->face();
-      hint = dt.insert(all[input], face);
+      hint = dt.insert(along_curve[position], face);
     } else {
-      hint = dt.insert(all[input], hint);
+      hint = dt.insert(along_curve[position], hint);
     }
     if(dt.number_of_vertices() == before) { // the point is an existing vertex
-      const Local_id id = hint->info();
-      if(members.size() <= id) members.resize(std::size_t(id) + 1);
-      members[id].push_back(input);
+      repeats.emplace_back(hint->info(), input_at[position]);
       continue;
     }
-    hint->info() = Local_id(sites.points.size());
-    sites.points.push_back(all[input]);
-    sites.input_index.push_back(input);
+    hint->info() = position;
+    is_site[position] = 1;
   }
 
-  for(std::size_t id = 0; id < members.size(); ++id) {
-    if(members[id].empty()) continue;
-    std::vector<std::size_t> group = std::move(members[id]);
-    group.push_back(sites.input_index[id]);
+  // Number the sites by their order along the curve.
+  std::vector<Local_id> site_at(n); // curve position of a site -> local id
+  std::size_t m = 0;
+  for(std::size_t k = 0; k < n; ++k)
+    if(is_site[k]) site_at[k] = Local_id(m++);
+  sites.points.resize(m);
+  sites.input_index.resize(m);
+  for(std::size_t k = 0; k < n; ++k)
+    if(is_site[k]) {
+      sites.points[site_at[k]] = along_curve[k];
+      sites.input_index[site_at[k]] = input_at[k];
+    }
+  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) v->info() = site_at[v->info()];
+
+  std::sort(repeats.begin(), repeats.end());
+  for(std::size_t i = 0; i < repeats.size();) {
+    const Local_id site = site_at[repeats[i].first];
+    std::vector<std::size_t> group{sites.input_index[site]};
+    for(; i < repeats.size() && site_at[repeats[i].first] == site; ++i) group.push_back(repeats[i].second);
     std::sort(group.begin(), group.end());
-    sites.input_index[id] = group.front();
+    sites.input_index[site] = group.front();
     sites.duplicate_groups.push_back(std::move(group));
   }
   std::sort(sites.duplicate_groups.begin(), sites.duplicate_groups.end());
@@ -122,25 +175,6 @@ Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap poi
     throw Invalid_input("point " + std::to_string(first) + " coincides with point " + std::to_string(earlier),
                         first);
   }
-
-  // Renumber the sites along one Hilbert curve: the filters look points up by id, cell after
-  // cell, and neighbouring ids are then neighbouring points (the insertion order above is made
-  // of rounds that each sweep the whole domain).
-  const std::size_t m = sites.points.size();
-  std::vector<Local_id> hilbert(m);
-  std::iota(hilbert.begin(), hilbert.end(), Local_id(0));
-  Tools::spatial_sort(gt, hilbert, sites.points, false);
-  std::vector<Local_id> new_id(m);
-  for(std::size_t k = 0; k < m; ++k) new_id[hilbert[k]] = Local_id(k);
-  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) v->info() = new_id[v->info()];
-  std::vector<Point> points(m);
-  std::vector<std::size_t> input_index(m);
-  for(std::size_t k = 0; k < m; ++k) {
-    points[k] = sites.points[hilbert[k]];
-    input_index[k] = sites.input_index[hilbert[k]];
-  }
-  sites.points.swap(points);
-  sites.input_index.swap(input_index);
   return sites;
 }
 
