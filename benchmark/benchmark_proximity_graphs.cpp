@@ -105,6 +105,33 @@ Timing cgal_build_time(const std::vector<typename std::conditional_t<D == 2, K::
   }
 }
 
+// The package's own triangulation step (validation, Hilbert sort, insertion, duplicates) against
+// CGAL's build, timed in the order CGAL, package, package, CGAL, so that a drift of the machine's
+// speed during the child cancels out of the ratio of the sums.
+template <int D>
+void run_package_triangulation(const Dataset& d)
+{
+  typedef std::conditional_t<D == 2, K::Point_2, K::Point_3> Point;
+  typedef std::conditional_t<D == 2, PG::Proximity_graph_traits_2<K>, PG::Proximity_graph_traits_3<K>> GT;
+  const std::vector<Point> pts = make_points<Point>(d);
+  Timing cgal{0, 0}, package{0, 0};
+  std::size_t sites = 0, cgal_edges = 0;
+  auto add = [](Timing& sum, const Timing& t) { sum.wall += t.wall; sum.cpu += t.cpu; };
+  for(int step = 0; step < 4; ++step) {
+    if(step == 0 || step == 3) {
+      add(cgal, cgal_build_time<D>(pts, &cgal_edges));
+      continue;
+    }
+    const GT gt;
+    const Timing t0 = start_timer();
+    typename PG::internal::Dimension_tools<GT, D>::Triangulation dt(gt);
+    sites = PG::internal::make_triangulated_site_set<GT, D>(pts, CGAL::Identity_property_map<Point>(), gt,
+                                                            PG::Duplicates_policy::merge, dt).size();
+    add(package, since(t0));
+  }
+  report(d, "package_triangulation", {package.wall / 2, package.cpu / 2}, {cgal.wall / 2, cgal.cpu / 2}, sites);
+}
+
 // One child: CGAL's build, then the package's phases and one graph, sequential or parallel.
 template <int D, class Tag>
 void run_graph(const Dataset& d, const std::string& graph)
@@ -130,9 +157,6 @@ void run_graph(const Dataset& d, const std::string& graph)
 
   const bool parallel = PG::internal::is_parallel<Tag>();
   const std::string suffix = parallel ? "_parallel" : "";
-  if(graph == "triangulation_edges" && !parallel) {
-    report(d, "package_triangulation", t_tri, build, dt.number_of_vertices());
-  }
   t0 = start_timer();
   std::vector<PG::Edge> edges;
   if(graph == "triangulation_edges") edges = builder.triangulation_edges();
@@ -164,6 +188,8 @@ void run_in_child(const Dataset& d, const std::string& graph, bool parallel)
 {
   const pid_t pid = fork();
   if(pid == 0) {
+    if(graph == "package_triangulation") run_package_triangulation<D>(d);
+    else
 #ifdef CGAL_LINKED_WITH_TBB
     if(parallel) run_graph<D, CGAL::Parallel_tag>(d, graph);
     else
@@ -196,7 +222,7 @@ int main(int argc, char** argv)
   }
   if(quick) chosen = {{"uniform3_2e4", 3, 20000, false}, {"uniform2_2e4", 2, 20000, false}};
   if(chosen.empty()) chosen = all;
-  const std::vector<std::string> graphs = {"cgal_build", "triangulation_edges", "delaunay_graph", "gabriel",
+  const std::vector<std::string> graphs = {"cgal_build", "package_triangulation", "triangulation_edges", "delaunay_graph", "gabriel",
                                            "gabriel_closed", "rng", "beta_1.5", "mst", "bgl_kruskal_baseline"};
   for(const Dataset& d : chosen)
     for(const std::string& g : graphs) {

@@ -93,6 +93,21 @@ struct Approximate_frame
   double squared_distance(const double* a, const double* b) const { return squared_distance_of(a, b, d); }
 };
 
+// The smallest box that contains the `n` points given by `approximate(i, k)` (a double): its lower
+// corner in `lo[0..d)`, its upper corner in `hi[0..d)`; empty (+inf, -inf) when n = 0.
+template <class Approximate>
+void approximate_bounding_box(int d, std::size_t n, const Approximate& approximate, double* lo, double* hi)
+{
+  std::fill(lo, lo + d, std::numeric_limits<double>::infinity());
+  std::fill(hi, hi + d, -std::numeric_limits<double>::infinity());
+  for(std::size_t i = 0; i < n; ++i)
+    for(int k = 0; k < d; ++k) {
+      const double x = approximate(i, k);
+      lo[k] = (std::min)(lo[k], x);
+      hi[k] = (std::max)(hi[k], x);
+    }
+}
+
 // The frame of `n` points given by `approximate(i, k)` (a double) and `error(i, k)` (a bound on how
 // far it is from the true coordinate); `Approximate_frame::map()` then gives mapped coordinates.
 template <class Approximate, class Error>
@@ -100,16 +115,12 @@ Approximate_frame make_approximate_frame(int d, std::size_t n, const Approximate
 {
   Approximate_frame f;
   f.d = d;
-  f.lo.assign(std::size_t(d), std::numeric_limits<double>::infinity());
-  std::vector<double> hi(std::size_t(d), -std::numeric_limits<double>::infinity());
+  f.lo.resize(std::size_t(d));
+  std::vector<double> hi(f.lo.size());
+  approximate_bounding_box(d, n, approximate, f.lo.data(), hi.data());
   double input_error = 0;
   for(std::size_t i = 0; i < n; ++i)
-    for(int k = 0; k < d; ++k) {
-      const double x = approximate(i, k);
-      f.lo[std::size_t(k)] = (std::min)(f.lo[std::size_t(k)], x);
-      hi[std::size_t(k)] = (std::max)(hi[std::size_t(k)], x);
-      input_error = (std::max)(input_error, error(i, k));
-    }
+    for(int k = 0; k < d; ++k) input_error = (std::max)(input_error, error(i, k));
   double largest = 0, magnitude = 0;
   for(int k = 0; k < d && n > 0; ++k) {
     largest = (std::max)(largest, hi[std::size_t(k)] - f.lo[std::size_t(k)]);

@@ -8,6 +8,7 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_DELAUNAY_CANDIDATES_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_DELAUNAY_CANDIDATES_H
 
+#include <CGAL/Proximity_graphs/internal/Approximate_frame.h>
 #include <CGAL/Proximity_graphs/internal/Circumcenter_buckets.h>
 #include <CGAL/Proximity_graphs/internal/Dimension_tools.h>
 #include <CGAL/Proximity_graphs/internal/Exact_tests.h>
@@ -508,14 +509,9 @@ private:
   std::pair<std::array<double, D>, double> bounding_box() const
   {
     std::array<double, D> lo, hi;
-    lo.fill(std::numeric_limits<double>::infinity());
-    hi.fill(-std::numeric_limits<double>::infinity());
-    for(const Point& p : points_)
-      for(int i = 0; i < D; ++i) {
-        const double x = CGAL::to_double(p.cartesian(i));
-        lo[i] = (std::min)(lo[i], x);
-        hi[i] = (std::max)(hi[i], x);
-      }
+    approximate_bounding_box(D, points_.size(),
+                             [this](std::size_t i, int k) { return CGAL::to_double(points_[i].cartesian(k)); },
+                             lo.data(), hi.data());
     double extent = 0;
     for(int i = 0; i < D; ++i) extent = (std::max)(extent, hi[i] - lo[i]);
     return {lo, extent};
