@@ -13,9 +13,12 @@
 // Every measurement runs in a child process of its own, which generates its input again from a
 // fixed seed, so that its memory and its caches are its own.
 //
-// Usage: benchmark_influence_graphs [--quick] [--dataset NAME]... [--threads [N]]
+// Usage: benchmark_influence_graphs [--quick] [--dataset NAME]... [--threads [N]] [--repeat K]
 //   datasets: uniform3_1e5 uniform3_1e6 uniform2_1e6 clustered3_1e6 (default: all four)
 //   --quick: the same kinds of data with n = 2e4 (a smoke run)
+//   --repeat K: run every measurement K times, each in a fresh child, and report the run of median
+//     wall time (`runs=K`, and the fastest and slowest wall times of the K), so that one slow moment
+//     of a shared machine does not decide a ratio (default 1)
 //   --threads N: also the Parallel_tag versions, and the baselines' queries in parallel, on N
 //     threads (default: all cores)
 //
@@ -409,9 +412,25 @@ struct Result
   Dataset dataset;
   Job job;
   std::string params;
-  Record rec;
+  Record rec;                  // the run of median wall time
+  int runs = 1;
+  double fastest = 0, slowest = 0; // wall seconds of the runs
   double ns_per_point() const { return 1e9 * rec.wall / double(dataset.n); }
 };
+
+// `runs` fresh children of the same job; the result is the one of median wall time (a failed run
+// makes the result failed).
+Result run_repeated(const Dataset& d, const Job& job, const std::string& params, int threads, std::uint64_t* rows_out,
+                    int runs)
+{
+  std::vector<Record> records;
+  for(int k = 0; k < runs; ++k) {
+    records.push_back(run_in_child(d, job, threads, rows_out));
+    if(!records.back().ok) return Result{d, job, params, records.back(), k + 1, 0, 0};
+  }
+  std::sort(records.begin(), records.end(), [](const Record& a, const Record& b) { return a.wall < b.wall; });
+  return Result{d, job, params, records[records.size() / 2], runs, records.front().wall, records.back().wall};
+}
 
 void print_result(const Result& r)
 {
@@ -424,7 +443,9 @@ void print_result(const Result& r)
     std::printf(" wall_seconds=%.4f cpu_seconds=%.4f edges=%llu", r.rec.wall, r.rec.cpu,
                 static_cast<unsigned long long>(r.rec.edges));
     if(!r.job.lists()) std::printf(" mean_degree=%.3f", 2.0 * double(r.rec.edges) / double(d.n));
-    std::printf(" peak_rss_mb=%.0f ns_per_point=%.1f\n", r.rec.peak_mb, r.ns_per_point());
+    std::printf(" peak_rss_mb=%.0f ns_per_point=%.1f", r.rec.peak_mb, r.ns_per_point());
+    if(r.runs > 1) std::printf(" runs=%d fastest_wall=%.4f slowest_wall=%.4f", r.runs, r.fastest, r.slowest);
+    std::printf("\n");
   }
   std::fflush(stdout);
 }
@@ -466,15 +487,16 @@ int main(int argc, char** argv)
                                            {"clustered3_2e4", 3, 20000, true}};
   std::vector<std::string> names;
   bool quick = false;
-  int threads = 0;
+  int threads = 0, repeat = 1;
   for(int i = 1; i < argc; ++i) {
     if(!std::strcmp(argv[i], "--quick")) quick = true;
+    else if(!std::strcmp(argv[i], "--repeat") && i + 1 < argc && std::atoi(argv[i + 1]) > 0) repeat = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--dataset") && i + 1 < argc) names.push_back(argv[++i]);
     else if(!std::strcmp(argv[i], "--threads")) {
       threads = int(std::max(1u, std::thread::hardware_concurrency()));
       if(i + 1 < argc && std::atoi(argv[i + 1]) > 0) threads = std::atoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: %s [--quick] [--dataset NAME]... [--threads [N]]\n"
+      std::fprintf(stderr, "usage: %s [--quick] [--dataset NAME]... [--threads [N]] [--repeat K]\n"
                            "  datasets: uniform3_1e5 uniform3_1e6 uniform2_1e6 clustered3_1e6\n"
                            "            (with --quick: uniform3_2e4 uniform2_2e4 clustered3_2e4)\n", argv[0]);
       return 2;
@@ -517,7 +539,7 @@ int main(int argc, char** argv)
         void* m = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
         if(m != MAP_FAILED) rows[job.graph()] = slot = static_cast<std::uint64_t*>(m);
       }
-      Result r{d, job, job.params(d, threads), run_in_child(d, job, threads, slot)};
+      const Result r = run_repeated(d, job, job.params(d, threads), threads, slot, repeat);
       print_result(r);
       results.push_back(r);
     }
