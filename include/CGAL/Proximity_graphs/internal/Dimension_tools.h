@@ -47,10 +47,10 @@ struct Dimension_tools<GT, 2>
   typedef typename Triangulation::Face_handle Cell_handle;
 
   // The rounds of CGAL's biased randomized insertion order in this dimension (the defaults of
-  // CGAL::spatial_sort): each round is a fraction `brio_ratio` of what is left, down to
-  // `brio_last_round` points.
+  // CGAL::spatial_sort): the points inserted before a round are the fraction `brio_ratio` of
+  // those inserted up to its end; the first round has fewer than `brio_first_round_limit` points.
   static constexpr double brio_ratio = 0.25;
-  static constexpr std::size_t brio_last_round = 16;
+  static constexpr std::size_t brio_first_round_limit = 16;
 
   // Orders ids along a Hilbert curve (median policy, as CGAL's spatial sort).
   static void hilbert_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts)
@@ -92,10 +92,10 @@ struct Dimension_tools<GT, 3>
   typedef typename Triangulation::Cell_handle Cell_handle;
 
   // The rounds of CGAL's biased randomized insertion order in this dimension (the defaults of
-  // CGAL::spatial_sort): each round is a fraction `brio_ratio` of what is left, down to
-  // `brio_last_round` points.
+  // CGAL::spatial_sort): the points inserted before a round are the fraction `brio_ratio` of
+  // those inserted up to its end; the first round has fewer than `brio_first_round_limit` points.
   static constexpr double brio_ratio = 0.125;
-  static constexpr std::size_t brio_last_round = 64;
+  static constexpr std::size_t brio_first_round_limit = 64;
 
   // Orders ids along a Hilbert curve (median policy, as CGAL's spatial sort).
   static void hilbert_sort(const GT& gt, std::vector<Local_id>& ids, const std::vector<Point>& pts)

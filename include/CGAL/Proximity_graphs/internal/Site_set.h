@@ -60,9 +60,9 @@ template <class Tools>
 std::vector<Local_id> biased_randomized_order(std::size_t n)
 {
   // CGAL's Multiscale_sort: the prefix of length n*ratio is done first, recursively, until a
-  // prefix is shorter than brio_last_round; prefix[] holds those lengths, n first
+  // prefix is shorter than brio_first_round_limit; prefix[] holds those lengths, n first
   std::vector<std::size_t> prefix{n};
-  while(prefix.back() >= Tools::brio_last_round)
+  while(prefix.back() >= Tools::brio_first_round_limit)
     prefix.push_back(std::size_t(double(prefix.back()) * Tools::brio_ratio));
   const std::size_t rounds = prefix.size();
   CGAL_assertion(rounds < 256);
