@@ -117,18 +117,18 @@ void run_package_triangulation(const Dataset& d)
   Timing cgal{0, 0}, package{0, 0};
   std::size_t sites = 0, cgal_edges = 0;
   auto add = [](Timing& sum, const Timing& t) { sum.wall += t.wall; sum.cpu += t.cpu; };
-  for(int step = 0; step < 4; ++step) {
-    if(step == 0 || step == 3) {
-      add(cgal, cgal_build_time<D>(pts, &cgal_edges));
-      continue;
-    }
+  auto package_build_time = [&]() {
     const GT gt;
     const Timing t0 = start_timer();
     typename PG::internal::Dimension_tools<GT, D>::Triangulation dt(gt);
     sites = PG::internal::make_triangulated_site_set<GT, D>(pts, CGAL::Identity_property_map<Point>(), gt,
                                                             PG::Duplicates_policy::merge, dt).size();
-    add(package, since(t0));
-  }
+    return since(t0);
+  };
+  add(cgal, cgal_build_time<D>(pts, &cgal_edges));
+  add(package, package_build_time());
+  add(package, package_build_time());
+  add(cgal, cgal_build_time<D>(pts, &cgal_edges));
   report(d, "package_triangulation", {package.wall / 2, package.cpu / 2}, {cgal.wall / 2, cgal.cpu / 2}, sites);
 }
 

@@ -145,15 +145,13 @@ Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap poi
 
   // Number the sites by their order along the curve.
   std::vector<Local_id> site_at(n); // curve position of a site -> local id
-  std::size_t m = 0;
-  for(std::size_t k = 0; k < n; ++k)
-    if(is_site[k]) site_at[k] = Local_id(m++);
-  sites.points.resize(m);
-  sites.input_index.resize(m);
+  sites.points.reserve(n - repeats.size());
+  sites.input_index.reserve(n - repeats.size());
   for(std::size_t k = 0; k < n; ++k)
     if(is_site[k]) {
-      sites.points[site_at[k]] = along_curve[k];
-      sites.input_index[site_at[k]] = input_at[k];
+      site_at[k] = Local_id(sites.points.size());
+      sites.points.push_back(along_curve[k]);
+      sites.input_index.push_back(input_at[k]);
     }
   for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) v->info() = site_at[v->info()];
 
