@@ -14,8 +14,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdint>
-#include <limits>
 #include <utility>
 #include <vector>
 
@@ -43,68 +41,119 @@ std::size_t number_of_local_edges(const Local& local)
   return m;
 }
 
-// Maps edges between internal ids to input indices (`input_index[id]`) and sorts them: a bucket
-// pass on the smaller endpoint, then a sort of each short bucket. Linear apart from the buckets.
-// `local` is a vector of edges or a vector of such vectors. `Count` holds bucket offsets.
-template <class ConcurrencyTag, class Count, class Local>
-std::vector<Edge> sorted_input_edges_with(const Local& local, const std::vector<std::size_t>& input_index, std::size_t n)
+// Sorts edges given as (smaller, larger) input indices below `n`, in place, with passes that write
+// to few places at a time: an in-place partition (American flag sort) into blocks of 2^12
+// consecutive smaller endpoints; in each block a counting sort on the smaller endpoint through a
+// buffer that stays in the L2 cache; in each run of one smaller endpoint (a few edges) an insertion
+// sort on the larger one. All linear apart from the rare long runs. A one-pass bucket sort over all
+// n endpoints writes each edge to a random place of a second array of all edges: no faster, and
+// that array is fresh memory, which costs page faults.
+template <class ConcurrencyTag>
+void sort_input_edges_in_place(std::vector<Edge>& edges, std::size_t n)
 {
-  // end[i]: first the size of bucket i - 1, then (prefix sums) where bucket i begins; each placed
-  // edge advances it, so that at the end bucket i is [end[i - 1], end[i]) with end[-1] = 0.
-  std::vector<Count> end;
-  reserve_on_huge_pages(end, n + 1);
-  end.assign(n + 1, 0);
-  Count* const bucket = end.data() + 1;
-  // The counts and the edges go to random places of large arrays: what an edge 32 (or 16) places
-  // later will touch is fetched ahead.
-  const auto smaller = [&](const auto& e) { return (std::min)(input_index[e.first], input_index[e.second]); };
-  for_each_local_vector(local, [&](const auto& v) {
-    for(std::size_t k = 0; k < v.size(); ++k) {
-      if(k + 32 < v.size()) prefetch_for_write(bucket + smaller(v[k + 32]));
-      ++bucket[smaller(v[k])];
-    }
-  });
-  for(std::size_t i = 0; i < n; ++i) end[i + 1] += end[i];
-  std::vector<Edge> edges;
-  reserve_on_huge_pages(edges, end[n]);
-  edges.resize(end[n]);
-  for_each_local_vector(local, [&](const auto& v) {
-    for(std::size_t k = 0; k < v.size(); ++k) {
-      if(k + 32 < v.size()) prefetch_for_write(end.data() + smaller(v[k + 32]));
-      if(k + 16 < v.size()) prefetch_for_write(edges.data() + end[smaller(v[k + 16])]);
-      const std::size_t i = input_index[v[k].first], j = input_index[v[k].second];
-      edges[end[(std::min)(i, j)]++] = Edge((std::min)(i, j), (std::max)(i, j));
-    }
-  });
-  for_each_chunk<ConcurrencyTag>(n, [&](std::size_t first, std::size_t last) {
-    for(std::size_t i = first; i < last; ++i) {
-      Edge* const b = edges.data() + (i == 0 ? 0 : end[i - 1]);
-      Edge* const e = edges.data() + end[i];
-      if(e - b > 16) {
-        std::sort(b, e);
-        continue;
+  constexpr int low_bits = 12;
+  constexpr std::size_t width = std::size_t(1) << low_bits;
+  const std::size_t blocks = (n >> low_bits) + 1;
+  std::vector<std::size_t> begin(blocks + 1, 0);
+  for(const Edge& e : edges) ++begin[(e.first >> low_bits) + 1];
+  for(std::size_t b = 0; b < blocks; ++b) begin[b + 1] += begin[b];
+  {
+    // next[b]: the first place of block b that does not hold one of its edges yet. An edge taken
+    // from there is swapped into the block it belongs to until one of block b comes back.
+    std::vector<std::size_t> next(begin.begin(), begin.end() - 1);
+    for(std::size_t b = 0; b < blocks; ++b)
+      while(next[b] < begin[b + 1]) {
+        Edge e = edges[next[b]];
+        for(std::size_t c = e.first >> low_bits; c != b; c = e.first >> low_bits) std::swap(e, edges[next[c]++]);
+        edges[next[b]++] = e;
       }
-      // a bucket holds a few edges of the same smaller endpoint: insertion sort on the other one
-      for(Edge* x = b + 1; x < e; ++x) {
-        const std::size_t v = x->second;
-        Edge* y = x;
-        for(; y > b && (y - 1)->second > v; --y) y->second = (y - 1)->second;
-        y->second = v;
+  }
+  for_each_chunk<ConcurrencyTag>(blocks, [&](std::size_t first_block, std::size_t last_block) {
+    std::vector<Edge> buffer;
+    std::vector<std::size_t> end(width + 1);
+    for(std::size_t b = first_block; b < last_block; ++b) {
+      Edge* const block = edges.data() + begin[b];
+      const std::size_t m = begin[b + 1] - begin[b];
+      if(buffer.size() < m) buffer.resize(m);
+      // end[c + 1]: first the size of run c, then (prefix sums) where run c + 1 begins; placing an
+      // edge of run c advances end[c], so that in the end run c is [end[c - 1], end[c]).
+      std::fill(end.begin(), end.end(), std::size_t(0));
+      for(std::size_t k = 0; k < m; ++k) ++end[(block[k].first & (width - 1)) + 1];
+      for(std::size_t c = 0; c < width; ++c) end[c + 1] += end[c];
+      for(std::size_t k = 0; k < m; ++k) buffer[end[block[k].first & (width - 1)]++] = block[k];
+      for(std::size_t c = 0; c < width; ++c) {
+        Edge* const first = buffer.data() + (c == 0 ? 0 : end[c - 1]);
+        Edge* const last = buffer.data() + end[c];
+        if(last - first > 16) {
+          std::sort(first, last);
+          continue;
+        }
+        for(Edge* x = first + 1; x < last; ++x) {
+          const std::size_t v = x->second;
+          Edge* y = x;
+          for(; y > first && (y - 1)->second > v; --y) y->second = (y - 1)->second;
+          y->second = v;
+        }
       }
+      std::copy(buffer.begin(), buffer.begin() + std::ptrdiff_t(m), block);
     }
-  });
-  return edges;
+  }, 1);
 }
 
-template <class ConcurrencyTag, class Local>
-std::vector<Edge> sorted_input_edges(const Local& local, const std::vector<std::size_t>& input_index)
+inline std::size_t number_of_input_points(const std::vector<std::size_t>& input_index)
 {
   std::size_t n = 0;
   for(std::size_t i : input_index) n = (std::max)(n, i + 1);
-  // 32-bit offsets when they fit: half the memory of the offset array
-  if(number_of_local_edges(local) <= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
-    return sorted_input_edges_with<ConcurrencyTag, std::uint32_t>(local, input_index, n);
-  return sorted_input_edges_with<ConcurrencyTag, std::size_t>(local, input_index, n);
+  return n;
+}
+
+// Maps edges between internal ids to input indices (`input_index[id]`), smaller first, and sorts
+// them. `local` is a vector of edges or a vector of such vectors.
+template <class ConcurrencyTag, class Local>
+std::vector<Edge> sorted_input_edges(const Local& local, const std::vector<std::size_t>& input_index)
+{
+  std::vector<Edge> edges;
+  reserve_on_huge_pages(edges, number_of_local_edges(local));
+  for_each_local_vector(local, [&](const auto& v) {
+    for(const auto& e : v) {
+      const std::size_t i = input_index[e.first], j = input_index[e.second];
+      edges.emplace_back((std::min)(i, j), (std::max)(i, j));
+    }
+  });
+  sort_input_edges_in_place<ConcurrencyTag>(edges, number_of_input_points(input_index));
+  return edges;
+}
+
+// The same for edges between internal ids that are already held as `Edge`s: mapped and sorted in
+// their own storage, which becomes the result (no second array of edges).
+template <class ConcurrencyTag>
+std::vector<Edge> sorted_input_edges(std::vector<Edge>&& local, const std::vector<std::size_t>& input_index)
+{
+  std::vector<Edge> edges(std::move(local));
+  for(Edge& e : edges) {
+    const std::size_t i = input_index[e.first], j = input_index[e.second];
+    e = Edge((std::min)(i, j), (std::max)(i, j));
+  }
+  sort_input_edges_in_place<ConcurrencyTag>(edges, number_of_input_points(input_index));
+  return edges;
+}
+
+// The same for edges held in several vectors (parallel runs): joined into the first nonempty one.
+template <class ConcurrencyTag>
+std::vector<Edge> sorted_input_edges(std::vector<std::vector<Edge>>&& chunks, const std::vector<std::size_t>& input_index)
+{
+  const std::size_t m = number_of_local_edges(chunks);
+  std::vector<Edge> joined;
+  for(std::vector<Edge>& chunk : chunks) {
+    if(joined.empty()) {
+      joined.swap(chunk);
+      reserve_on_huge_pages(joined, m);
+    } else {
+      joined.insert(joined.end(), chunk.begin(), chunk.end());
+    }
+    std::vector<Edge>().swap(chunk);
+  }
+  return sorted_input_edges<ConcurrencyTag>(std::move(joined), input_index);
 }
 
 } // namespace internal

@@ -194,8 +194,8 @@ private:
     pairs.resize(out);
   }
 
-  // Input-index edges in ascending order: bucket the edges by their smaller index (one counting
-  // pass), then sort each small bucket; cheaper than a global sort of millions of pairs.
+  // Input-index edges in ascending order, by the linear sort of `sort_input_edges_in_place()`:
+  // cheaper than a global sort of millions of pairs.
   std::vector<Edge> to_input_edges(const std::vector<Local_edge>& local) const
   {
     return sorted_input_edges<ConcurrencyTag>(local, input_index_);

@@ -162,6 +162,9 @@ public:
   typedef std::uint32_t Id;
   typedef std::pair<Id, Id> Local_edge;
   typedef std::vector<std::vector<Local_edge>> Edge_chunks;
+  // Position pairs stored as `Edge`s, the result type: mapping them to input indices and sorting
+  // them then reuses their array (see `sorted_input_edges()`).
+  typedef std::vector<std::vector<Edge>> Wide_edge_chunks;
 
   // `exact` holds every input point (input order, it must outlive this object); the sites are the
   // input points `site_input[0..m-1]`, `approximate(i, k)` the mapped approximate coordinate k of
@@ -237,18 +240,18 @@ public:
 
   // Edges pq with D(p,q) <= R^2 (strict: <), as position pairs; `lower` and `upper` bound the radius
   // in frame units.
-  Edge_chunks disk_edges(const FT& radius, double lower, double upper, bool strict) const
+  Wide_edge_chunks disk_edges(const FT& radius, double lower, double upper, bool strict) const
   {
     const double accept = frame_.certain_squared_bound(lower);
     const double bound = frame_.approximate_squared_bound(upper);
     // `test` gets only pairs within `bound`: every pass below filters on it first
-    const auto test = [&](std::size_t p, std::size_t q, double s, std::vector<Local_edge>& out) {
+    const auto test = [&](std::size_t p, std::size_t q, double s, std::vector<Edge>& out) {
       bool edge = s < accept;
       if(!edge) {
         const Comparison_result c = exact_.compare_squared_distance(p, q, radius);
         edge = c == SMALLER || (c == EQUAL && !strict);
       }
-      if(edge) out.emplace_back(Id(p), Id(q));
+      if(edge) out.emplace_back(p, q);
     };
     if(sparse_) {
       CGAL_precondition(sparse_->side() >= std::sqrt(bound));
@@ -259,7 +262,7 @@ public:
       if(d_ == 2) return disk_edges_on_grid<2>(bound, test);
       return disk_edges_on_grid<3>(bound, test);
     }
-    return collect_edges(size(), [&](std::size_t p, std::vector<Local_edge>& out) {
+    return collect_edges<Edge>(size(), [&](std::size_t p, std::vector<Edge>& out) {
       for_each_in_ball(point(p), bound, [&](std::size_t q, double s) {
         if(q > p) test(p, q, s, out);
       });
@@ -280,11 +283,11 @@ private:
   // cell of its row, then the rows (y+1, z) and, in 3D, (y-1..y+1, z+1), three cells each. A row is
   // contiguous in the grid's point order, so these are five ranges of positions, all after the cell.
   template <int D, class Test>
-  Edge_chunks disk_edges_on_grid(double bound, const Test& test) const
+  Wide_edge_chunks disk_edges_on_grid(double bound, const Test& test) const
   {
     const Point_grid& g = *grid_;
     const std::array<int, 3> dims = g.dims();
-    return collect_edges(g.number_of_cells(), [&](std::size_t ci, std::vector<Local_edge>& out) {
+    return collect_edges<Edge>(g.number_of_cells(), [&](std::size_t ci, std::vector<Edge>& out) {
       if(g.cell_size(ci) == 0) return;
       const std::array<int, 3> c = g.cell_coordinates(ci);
       const int x0 = (std::max)(0, c[0] - 1), x1 = (std::min)(dims[0] - 1, c[0] + 1);
@@ -302,11 +305,11 @@ private:
 
   // The same over the occupied cells of a sparse grid; the rows are found by hashing.
   template <int D, class Test>
-  Edge_chunks disk_edges_on_sparse_grid(double bound, const Test& test) const
+  Wide_edge_chunks disk_edges_on_sparse_grid(double bound, const Test& test) const
   {
     const Sparse_grid& g = *sparse_;
     const std::vector<Sparse_grid::Cell>& cells = g.cells();
-    return collect_edges(cells.size(), [&](std::size_t ci, std::vector<Local_edge>& out) {
+    return collect_edges<Edge>(cells.size(), [&](std::size_t ci, std::vector<Edge>& out) {
       const Sparse_grid::Cell& cell = cells[ci];
       const std::array<Sparse_grid::Index, 3>& c = cell.c;
       Id own_end = cell.end; // and the next cell of the row, if it is the neighbour
@@ -331,9 +334,9 @@ private:
   // Tests the points p of [begin, end) against the later points of their cell and of the next one,
   // up to `own_end`, and against the `count` ranges of `rows`. Most pairs are rejected,
   // unpredictably: the candidates within `bound` are first listed without a branch, then tested.
-  template <int D, class Test>
+  template <int D, class Test, class Out>
   void pairs_of_cell(const double* points, Id begin, Id end, Id own_end, const std::array<std::pair<Id, Id>, 4>& rows,
-                     std::size_t count, double bound, const Test& test, std::vector<Local_edge>& out) const
+                     std::size_t count, double bound, const Test& test, Out& out) const
   {
     for(Id p = begin; p < end; ++p) {
       const double* x = points + std::size_t(p) * D;
@@ -409,13 +412,13 @@ private:
   // what the run would produce at that chunk's rate: reserved pages that are never written cost no
   // memory, while regrowing would write everything twice. It doubles ahead of a chunk when the room
   // left is less than twice what the previous chunk wrote.
-  template <class F>
-  Edge_chunks collect_edges(std::size_t count, const F& f) const
+  template <class Out = Local_edge, class F>
+  std::vector<std::vector<Out>> collect_edges(std::size_t count, const F& f) const
   {
     const std::size_t chunk = 4096;
-    Edge_chunks parts((count + chunk - 1) / chunk);
+    std::vector<std::vector<Out>> parts((count + chunk - 1) / chunk);
     for_each_chunk<ConcurrencyTag>(parts.size(), [&](std::size_t begin, std::size_t end) {
-      std::vector<Local_edge>& out = parts[begin];
+      std::vector<Out>& out = parts[begin];
       std::size_t previous = 0;
       for(std::size_t c = begin; c < end; ++c) {
         if(c == begin + 1) {

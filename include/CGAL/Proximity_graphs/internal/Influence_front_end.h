@@ -436,7 +436,7 @@ inline Edge_list undirected_knn_graph(const Nearest_neighbor_lists& lists, Knn_g
   std::vector<std::size_t> identity(lists.number_of_points);
   std::iota(identity.begin(), identity.end(), std::size_t(0));
   // Sorted on (min, max): an undirected pair appears twice exactly when both directions are present.
-  const std::vector<Edge> both = sorted_input_edges<CGAL::Sequential_tag>(directed, identity);
+  const std::vector<Edge> both = sorted_input_edges<CGAL::Sequential_tag>(std::move(directed), identity);
   Edge_list g;
   g.number_of_points = lists.number_of_points;
   g.duplicate_groups = lists.duplicate_groups;
