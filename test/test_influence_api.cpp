@@ -1,7 +1,8 @@
 // The public interface of the sphere-of-influence, unit-disk and k-nearest-neighbour graphs: the
 // exact predicates on hand-checked and degenerate cases, the quartile rule, kernels of every
-// dimension, point maps, errors, the parallel path, and hop-weighted shortest paths. Equality with
-// the exact oracle on generated inputs is in test/property.
+// dimension, point maps, errors, the parallel path, and hop-weighted shortest paths; and two internal
+// helpers they rest on, the linear edge sort and the huge-page allocator. Equality with the exact
+// oracle on generated inputs is in test/property.
 
 #include <CGAL/Epeck_d.h>
 #include <CGAL/Epick_d.h>
@@ -10,10 +11,13 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
 #include <CGAL/proximity_graphs.h>
+#include <CGAL/Proximity_graphs/internal/Edge_sorting.h>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <utility>
@@ -263,4 +267,69 @@ TEST_CASE("hop-weighted shortest paths", "[influence][paths]")
   }
   CHECK(reached_all == line.size());
   CHECK(reached_real <= reached_all);
+}
+
+TEST_CASE("the linear edge sort equals std::sort", "[influence][internal]")
+{
+  namespace PGI = PG::internal;
+  std::mt19937_64 rng(5);
+  for(const std::size_t n : {std::size_t(2), std::size_t(5000), std::size_t(70000)}) {
+    // many short runs, some long ones (more than 16 edges of one smaller endpoint), repeated edges,
+    // several blocks of 4096 smaller endpoints
+    std::uniform_int_distribution<std::size_t> any(0, n - 1);
+    Edges edges;
+    for(std::size_t k = 0; k < 3 * n; ++k) {
+      const std::size_t i = any(rng), j = any(rng);
+      if(i != j) edges.emplace_back((std::min)(i, j), (std::max)(i, j));
+    }
+    for(std::size_t k = 0; k < 40 && n > 2; ++k) edges.emplace_back(1, 2 + any(rng) % (n - 2));
+    Edges expected = edges;
+    std::sort(expected.begin(), expected.end());
+    Edges sorted = edges;
+    PGI::sort_input_edges_in_place<CGAL::Sequential_tag>(sorted, n);
+    CHECK(sorted == expected);
+    sorted = edges;
+    PGI::sort_input_edges_in_place<CGAL::Parallel_if_available_tag>(sorted, n);
+    CHECK(sorted == expected);
+
+    // through internal ids: id t stands for input index index[t]; edges in three vectors, one empty
+    std::vector<std::size_t> index(n);
+    for(std::size_t t = 0; t < n; ++t) index[t] = n - 1 - t;
+    std::vector<Edges> chunks(3);
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> narrow(3);
+    for(std::size_t k = 0; k < edges.size(); ++k) {
+      const PG::Edge local(n - 1 - edges[k].second, n - 1 - edges[k].first); // larger id first
+      chunks[k % 2 == 0 ? 0 : 2].push_back(local);
+      narrow[k % 2 == 0 ? 0 : 2].emplace_back(std::uint32_t(local.first), std::uint32_t(local.second));
+    }
+    CHECK(PGI::sorted_input_edges<CGAL::Sequential_tag>(std::move(chunks), index) == expected);
+    CHECK(PGI::sorted_input_edges<CGAL::Sequential_tag>(narrow, index) == expected);
+  }
+  Edges none;
+  PG::internal::sort_input_edges_in_place<CGAL::Sequential_tag>(none, 0);
+  CHECK(none.empty());
+}
+
+TEST_CASE("huge-page vectors behave as vectors", "[influence][internal]")
+{
+  namespace PGI = PG::internal;
+  // below and above the size from which blocks are mapped on their own (512 KiB)
+  for(const std::size_t n : {std::size_t(0), std::size_t(1000), std::size_t(100000), std::size_t(300000), std::size_t(3000000)}) {
+    PGI::Huge_page_vector<std::uint32_t> v(n);
+    for(std::size_t i = 0; i < n; ++i) v[i] = std::uint32_t(i * 7);
+    PGI::Huge_page_vector<std::uint32_t> copy = v;
+    copy.push_back(1); // regrows into a new block
+    REQUIRE(copy.size() == n + 1);
+    bool same = true;
+    for(std::size_t i = 0; i < n; ++i) same = same && copy[i] == std::uint32_t(i * 7) && v[i] == copy[i];
+    CHECK(same);
+#if defined(__linux__)
+    if(n * sizeof(std::uint32_t) >= PGI::huge_page_bytes / 4)
+      CHECK(reinterpret_cast<std::uintptr_t>(v.data()) % PGI::huge_page_bytes == 0);
+#endif
+    std::vector<std::uint32_t> plain(v.begin(), v.end());
+    PGI::reserve_on_huge_pages(plain, 2 * n + 1);
+    CHECK(plain.capacity() >= 2 * n + 1);
+    CHECK(std::equal(plain.begin(), plain.end(), v.begin(), v.end()));
+  }
 }

@@ -8,6 +8,7 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_EXACT_COORDINATES_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_EXACT_COORDINATES_H
 
+#include <CGAL/Proximity_graphs/internal/Memory_hints.h>
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Mpzf.h>
@@ -57,7 +58,8 @@ public:
   static constexpr bool is_double = std::is_same<FT, double>::value;
 
   Exact_coordinates() = default;
-  Exact_coordinates(int d, std::vector<FT> coordinates) : d_(d), c_(std::move(coordinates)) {}
+  Exact_coordinates(int d, Huge_page_vector<FT> coordinates) : d_(d), c_(std::move(coordinates)) {}
+  Exact_coordinates(int d, const std::vector<FT>& coordinates) : d_(d), c_(coordinates.begin(), coordinates.end()) {}
 
   int dimension() const { return d_; }
   std::size_t size() const { return d_ == 0 ? 0 : c_.size() / std::size_t(d_); }
@@ -75,7 +77,7 @@ public:
       return (r.second - r.first) + (std::max)(std::abs(r.first), std::abs(r.second)) * std::numeric_limits<double>::epsilon();
     }
   }
-  const std::vector<FT>& coordinates() const { return c_; }
+  const Huge_page_vector<FT>& coordinates() const { return c_; }
 
   // d(p,q) faithfully rounded (within one unit in the last place): the differences are formed
   // exactly as pairs of doubles, scaled by a power of two so that their squares neither overflow
@@ -283,7 +285,7 @@ private:
   }
 
   int d_ = 0;
-  std::vector<FT> c_;
+  Huge_page_vector<FT> c_;
 };
 
 } // namespace internal

@@ -193,7 +193,7 @@ private:
   void finish(const Exact_coordinates<FT>& exact, const std::vector<std::size_t>& site_input)
   {
     const std::size_t m = site_input.size();
-    const std::vector<Id>& order = grid_ ? grid_->order() : sparse_ ? sparse_->order() : tree_->order();
+    const Id* const order = grid_ ? grid_->order().data() : sparse_ ? sparse_->order().data() : tree_->order().data();
     reserve_on_huge_pages(input_index_, m);
     input_index_.resize(m);
     for(std::size_t j = 0; j < m; ++j) input_index_[j] = site_input[order[j]];
@@ -308,7 +308,7 @@ private:
   Wide_edge_chunks disk_edges_on_sparse_grid(double bound, const Test& test) const
   {
     const Sparse_grid& g = *sparse_;
-    const std::vector<Sparse_grid::Cell>& cells = g.cells();
+    const Huge_page_vector<Sparse_grid::Cell>& cells = g.cells();
     return collect_edges<Edge>(cells.size(), [&](std::size_t ci, std::vector<Edge>& out) {
       const Sparse_grid::Cell& cell = cells[ci];
       const std::array<Sparse_grid::Index, 3>& c = cell.c;

@@ -82,21 +82,17 @@ struct Input_sites
 // Groups exactly coincident points: `group[i]` receives the lowest index of the points equal to i.
 // Double coordinates are hashed on their bits (with -0 = +0); exact ones are sorted exactly.
 template <class FT>
-std::vector<std::uint32_t> coincident_groups(const Exact_coordinates<FT>& c)
+Huge_page_vector<std::uint32_t> coincident_groups(const Exact_coordinates<FT>& c)
 {
   const std::size_t n = c.size(); // less than 2^32, checked by the caller
   const int d = c.dimension();
-  std::vector<std::uint32_t> group;
-  reserve_on_huge_pages(group, n);
-  group.resize(n);
+  Huge_page_vector<std::uint32_t> group(n);
   std::iota(group.begin(), group.end(), std::uint32_t(0));
   if constexpr(std::is_same<FT, double>::value) {
     std::size_t buckets = 16;
     while(buckets < 2 * n) buckets *= 2;
     const std::uint32_t empty = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> table;
-    reserve_on_huge_pages(table, buckets);
-    table.assign(buckets, empty);
+    Huge_page_vector<std::uint32_t> table(buckets, empty);
     const auto slot_of = [&](std::size_t i) {
       std::uint64_t h = 0x9E3779B97F4A7C15ull;
       for(int k = 0; k < d; ++k) {
@@ -148,13 +144,13 @@ Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(c
   typedef typename Helper::FT FT;
   const auto point_map = Helper::point_map(np);
   Input_sites<FT> s;
-  std::vector<FT> coordinates;
+  Huge_page_vector<FT> coordinates;
   std::size_t i = 0;
   const std::size_t count = std::size_t(std::distance(range.begin(), range.end()));
   if(count >= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
     throw Invalid_input("too many points: at most 2^32 - 1 are supported");
   for(const auto& value : range) {
-    if(i == 0) reserve_on_huge_pages(coordinates, count * std::size_t(Helper::dimension(get(point_map, value))));
+    if(i == 0) coordinates.reserve(count * std::size_t(Helper::dimension(get(point_map, value))));
     const auto& p = get(point_map, value);
     const int d = Helper::dimension(p);
     if(i == 0) s.d = d;
@@ -170,13 +166,13 @@ Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(c
   }
   s.number_of_points = i;
   s.exact = Exact_coordinates<FT>(s.d, std::move(coordinates));
-  const std::vector<std::uint32_t> group = coincident_groups(s.exact);
+  const Huge_page_vector<std::uint32_t> group = coincident_groups(s.exact);
 
   const Duplicates_policy policy =
     parameters::choose_parameter(parameters::get_parameter(np, internal_np::duplicates_policy), Duplicates_policy::merge);
   std::vector<std::size_t> representatives;
   reserve_on_huge_pages(representatives, s.number_of_points);
-  std::vector<std::uint32_t> slot; // representative -> its duplicate group + 1 (0: none yet)
+  Huge_page_vector<std::uint32_t> slot; // representative -> its duplicate group + 1 (0: none yet)
   for(std::size_t j = 0; j < s.number_of_points; ++j) {
     if(group[j] == j) {
       representatives.push_back(j);

@@ -45,10 +45,7 @@ public:
     for(int k = 0; k < d_; ++k)
       dims_[std::size_t(k)] = int((std::max)(1.0, (std::min)(std::ceil(extent[std::size_t(k)] * inverse_side_), 1e6)));
     const std::size_t cells = number_of_cells();
-    std::vector<std::uint32_t> cell;
-    reserve_on_huge_pages(cell, n);
-    cell.resize(n);
-    reserve_on_huge_pages(start_, cells + 1);
+    Huge_page_vector<std::uint32_t> cell(n);
     start_.assign(cells + 1, 0);
     double x[3];
     for(std::size_t i = 0; i < n; ++i) {
@@ -64,15 +61,13 @@ public:
     population_ = n == 0 ? 0 : squares / double(n);
     if(population_ > population_limit) {
       complete_ = false;
-      std::vector<std::uint32_t>().swap(start_);
+      Huge_page_vector<std::uint32_t>().swap(start_);
       return;
     }
     for(std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-    reserve_on_huge_pages(order_, n);
     order_.resize(n);
-    reserve_on_huge_pages(points_, n * std::size_t(d_));
     points_.resize(n * std::size_t(d_));
-    std::vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
+    Huge_page_vector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
     for(std::size_t i = 0; i < n; ++i) {
       // The writes go to random places of large arrays: fetch the cursor of the point 32 places
       // ahead, and the places where the point 16 places ahead will be written (its cursor is in
@@ -101,8 +96,8 @@ public:
   double side() const { return side_; }
   std::size_t size() const { return order_.size(); }
   std::size_t number_of_cells() const { return std::size_t(dims_[0]) * std::size_t(dims_[1]) * std::size_t(dims_[2]); }
-  const std::vector<double>& points() const { return points_; }
-  const std::vector<Id>& order() const { return order_; } // grid position -> index of the point given
+  const Huge_page_vector<double>& points() const { return points_; }
+  const Huge_page_vector<Id>& order() const { return order_; } // grid position -> index of the point given
   const double* point(std::size_t position) const { return points_.data() + position * std::size_t(d_); }
   std::size_t cell_size(std::size_t c) const { return start_[c + 1] - start_[c]; }
 
@@ -273,9 +268,9 @@ private:
   double population_ = 0;
   bool complete_ = true;
   std::array<int, 3> dims_;
-  std::vector<std::uint32_t> start_;
-  std::vector<Id> order_;
-  std::vector<double> points_;
+  Huge_page_vector<std::uint32_t> start_;
+  Huge_page_vector<Id> order_;
+  Huge_page_vector<double> points_;
 };
 
 } // namespace internal

@@ -56,9 +56,7 @@ public:
       std::array<Index, 3> c;
       Id id;
     };
-    std::vector<Entry> entries;
-    reserve_on_huge_pages(entries, n);
-    entries.resize(n);
+    Huge_page_vector<Entry> entries(n);
     for(std::size_t i = 0; i < n; ++i) {
       entries[i].c = {0, 0, 0};
       for(int k = 0; k < d_; ++k) entries[i].c[std::size_t(k)] = Index(std::floor(coordinate(i, k) * inverse_side_));
@@ -72,10 +70,8 @@ public:
     });
     std::size_t cells = 0;
     for(std::size_t j = 0; j < n; ++j) cells += j == 0 || entries[j].c != entries[j - 1].c;
-    reserve_on_huge_pages(cells_, cells);
-    reserve_on_huge_pages(order_, n);
+    cells_.reserve(cells);
     order_.resize(n);
-    reserve_on_huge_pages(points_, n * std::size_t(d_));
     points_.resize(n * std::size_t(d_));
     for(std::size_t j = 0; j < n; ++j) {
       order_[j] = entries[j].id;
@@ -89,7 +85,6 @@ public:
     std::size_t slots = 16;
     while(slots < 2 * rows) slots *= 2;
     mask_ = slots - 1;
-    reserve_on_huge_pages(table_, slots);
     table_.assign(slots, Row{0, 0, empty, empty});
     std::size_t s = 0; // the slot of the row of cell c
     for(std::size_t c = 0; c < cells_.size(); ++c) {
@@ -103,10 +98,10 @@ public:
 
   int dimension() const { return d_; }
   double side() const { return side_; }
-  const std::vector<Id>& order() const { return order_; } // position -> index of the point given
-  const std::vector<double>& points() const { return points_; }
+  const Huge_page_vector<Id>& order() const { return order_; } // position -> index of the point given
+  const Huge_page_vector<double>& points() const { return points_; }
   const double* point(std::size_t position) const { return points_.data() + position * std::size_t(d_); }
-  const std::vector<Cell>& cells() const { return cells_; }
+  const Huge_page_vector<Cell>& cells() const { return cells_; }
 
   // The positions [first, second) of the points of the cells (x0..x1, y, z); empty if there are none.
   std::pair<Id, Id> row_range(Index x0, Index x1, Index y, Index z) const
@@ -146,10 +141,10 @@ private:
 
   int d_;
   double side_, inverse_side_;
-  std::vector<Id> order_;
-  std::vector<double> points_;
-  std::vector<Cell> cells_;
-  std::vector<Row> table_;
+  Huge_page_vector<Id> order_;
+  Huge_page_vector<double> points_;
+  Huge_page_vector<Cell> cells_;
+  Huge_page_vector<Row> table_;
   std::size_t mask_ = 0;
 };
 
