@@ -313,8 +313,8 @@ TEST_CASE("the linear edge sort equals std::sort", "[influence][internal]")
 TEST_CASE("huge-page vectors behave as vectors", "[influence][internal]")
 {
   namespace PGI = PG::internal;
-  // below and above the size from which blocks are mapped on their own (512 KiB)
-  for(const std::size_t n : {std::size_t(0), std::size_t(1000), std::size_t(100000), std::size_t(300000), std::size_t(3000000)}) {
+  // below and above the size from which blocks are mapped on their own (128 KiB)
+  for(const std::size_t n : {std::size_t(0), std::size_t(1000), std::size_t(20000), std::size_t(100000), std::size_t(3000000)}) {
     PGI::Huge_page_vector<std::uint32_t> v(n);
     for(std::size_t i = 0; i < n; ++i) v[i] = std::uint32_t(i * 7);
     PGI::Huge_page_vector<std::uint32_t> copy = v;

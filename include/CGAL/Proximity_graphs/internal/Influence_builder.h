@@ -232,7 +232,7 @@ public:
   }
 
   // Edges pq with d(p,q) <= r_p + r_q (strict: <), r_p = d(p, witness[p]), as position pairs.
-  Edge_chunks influence_edges(const std::vector<Id>& witness, bool strict) const
+  Edge_chunks influence_edges(const Huge_page_vector<Id>& witness, bool strict) const
   {
     const Radii radii(*this, witness);
     return influence_edges_by_queries(radii, strict);
@@ -364,15 +364,15 @@ private:
   // Approximate radii (frame units); `upper()` and `lower()` bound the true ones.
   struct Radii
   {
-    Radii(const Influence_sites& s, const std::vector<Id>& w) : frame(s.frame_), witness(w), approximate(s.size())
+    Radii(const Influence_sites& s, const Huge_page_vector<Id>& w) : frame(s.frame_), witness(w), approximate(s.size())
     {
       for(std::size_t p = 0; p < s.size(); ++p) approximate[p] = s.approximate_distance(p, w[p]);
     }
     double upper(std::size_t p) const { return frame.upper(approximate[p]); }
     double lower(std::size_t p) const { return frame.lower(approximate[p]); }
     const Approximate_frame& frame;
-    const std::vector<Id>& witness;
-    std::vector<double> approximate;
+    const Huge_page_vector<Id>& witness;
+    Huge_page_vector<double> approximate;
   };
 
   // The sphere-of-influence test of p and q: approximate bounds first, the exact predicate when

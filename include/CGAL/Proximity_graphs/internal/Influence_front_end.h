@@ -280,9 +280,9 @@ void report_duplicate_groups(const Groups& groups, const NP& np)
 
 // Position in `sites` of the site of every input point.
 template <class ConcurrencyTag, class FT>
-std::vector<std::uint32_t> positions_of_points(const Input_sites<FT>& input, const Influence_sites<ConcurrencyTag, FT>& sites)
+Huge_page_vector<std::uint32_t> positions_of_points(const Input_sites<FT>& input, const Influence_sites<ConcurrencyTag, FT>& sites)
 {
-  std::vector<std::uint32_t> position(input.number_of_points);
+  Huge_page_vector<std::uint32_t> position(input.number_of_points);
   for(std::size_t p = 0; p < sites.size(); ++p) position[sites.input_index()[p]] = std::uint32_t(p);
   for(const auto& group : input.duplicate_groups)
     for(std::size_t m = 1; m < group.size(); ++m) position[group[m]] = position[group[0]];
@@ -309,7 +309,7 @@ Influence_graph r_sphere_of_influence_graph(const PointRange& points, std::size_
   const Approximate_frame frame = frame_of(input);
   const auto sites_pointer = make_influence_sites<ConcurrencyTag>(input, frame, spatial_index_of(np), points_per_cell(r));
   const auto& sites = *sites_pointer;
-  std::vector<std::uint32_t> witness(sites.size());
+  Huge_page_vector<std::uint32_t> witness(sites.size());
   sites.for_each_nearest_neighbors(r, [&](std::size_t p, const std::vector<std::uint32_t>& row) { witness[p] = row[r - 1]; });
 
   Influence_graph g;
@@ -318,22 +318,23 @@ Influence_graph r_sphere_of_influence_graph(const PointRange& points, std::size_
   g.duplicate_groups = input.duplicate_groups;
   const auto local = sites.influence_edges(witness, strict_of(np));
   g.edges = sorted_input_edges<ConcurrencyTag>(local, sites.input_index());
-  g.is_virtual.assign(g.edges.size(), 0);
+  resize_on_huge_pages(g.is_virtual, g.edges.size());
 
   const double scale = sites.frame().scale;
-  const std::vector<std::uint32_t> position = positions_of_points(input, sites);
-  g.radius.resize(input.number_of_points);
-  g.radius_witness.resize(input.number_of_points);
+  const Huge_page_vector<std::uint32_t> position = positions_of_points(input, sites);
+  resize_on_huge_pages(g.radius, input.number_of_points);
+  resize_on_huge_pages(g.radius_witness, input.number_of_points);
   for(std::size_t i = 0; i < input.number_of_points; ++i) {
     const std::size_t p = position[i];
     g.radius[i] = input.exact.approximate_distance(sites.input_index()[p], sites.input_index()[witness[p]]);
     g.radius_witness[i] = sites.input_index()[witness[p]];
   }
   if(prune && !g.edges.empty()) {
-    std::vector<double> lengths(g.edges.size());
+    std::vector<double> lengths;
+    resize_on_huge_pages(lengths, g.edges.size());
     for(std::size_t e = 0; e < g.edges.size(); ++e)
       lengths[e] = input.exact.approximate_distance(g.edges[e].first, g.edges[e].second);
-    g.prune_threshold = interquartile_prune_threshold(lengths, factor);
+    g.prune_threshold = interquartile_prune_threshold(std::move(lengths), factor);
     // Virtual iff d(p,q) >= T, decided exactly for the double T: approximate bounds first.
     const double t = g.prune_threshold * scale;
     typedef typename Metric_range_helper<PointRange, NP>::FT FT;
@@ -406,7 +407,7 @@ Nearest_neighbor_lists k_nearest_neighbors(const PointRange& points, std::size_t
   lists.number_of_points = input.number_of_points;
   lists.k = k;
   lists.duplicate_groups = input.duplicate_groups;
-  lists.neighbors.resize(input.number_of_points * k);
+  resize_on_huge_pages(lists.neighbors, input.number_of_points * k);
   const std::vector<std::size_t>& index = sites->input_index();
   sites->for_each_nearest_neighbors(k, [&](std::size_t p, const std::vector<std::uint32_t>& row) {
     std::size_t* out = lists.neighbors.data() + index[p] * k;

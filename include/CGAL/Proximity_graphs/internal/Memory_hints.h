@@ -35,7 +35,7 @@ namespace internal {
 // changes but the speed.
 constexpr std::size_t huge_page_bytes = std::size_t(2) << 20;
 
-// The allocator of the package's large internal arrays: a block of at least 512 KiB is mapped on
+// The allocator of the package's large internal arrays: a block of at least 128 KiB is mapped on
 // its own, at a huge-page boundary and in whole huge pages, and advised before anything is written
 // to it. Smaller blocks, and systems without `madvise`, go to `std::allocator`. Stateless.
 template <class T>
@@ -91,7 +91,7 @@ private:
   static std::size_t mapped_bytes(std::size_t n)
   {
     const std::size_t bytes = n * sizeof(T);
-    if(bytes < huge_page_bytes / 4) return 0;
+    if(bytes < huge_page_bytes / 16) return 0;
     return (bytes + huge_page_bytes - 1) & ~(huge_page_bytes - 1);
   }
 };
@@ -106,7 +106,7 @@ using Huge_page_vector = std::vector<T, Huge_page_allocator<T>>;
 inline void advise_huge_pages(const void* data, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if(bytes < huge_page_bytes / 4) return;
+  if(bytes < huge_page_bytes / 16) return;
   const std::uintptr_t mask = ~std::uintptr_t(huge_page_bytes - 1);
   const std::uintptr_t first = reinterpret_cast<std::uintptr_t>(data);
   const std::uintptr_t begin = first & mask, end = (first + bytes + huge_page_bytes - 1) & mask;
@@ -132,7 +132,7 @@ std::size_t huge_page_capacity(std::size_t n)
 {
   constexpr std::size_t header = 32; // glibc's chunk header and size rounding
   const std::size_t bytes = n * sizeof(T);
-  if(bytes < huge_page_bytes / 4) return n;
+  if(bytes < huge_page_bytes / 16) return n;
   const std::size_t pages = (bytes + header + huge_page_bytes - 1) / huge_page_bytes;
   return (std::max)(n, (pages * huge_page_bytes - header) / sizeof(T));
 }
@@ -153,6 +153,14 @@ void reserve_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n)
   }
   fresh.insert(fresh.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
   v.swap(fresh);
+}
+
+// `v.resize(n)` (value-initialised elements) after `reserve_on_huge_pages(v, n)`.
+template <class T, class Allocator>
+void resize_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n)
+{
+  reserve_on_huge_pages(v, n);
+  v.resize(n);
 }
 
 // Asks for the cache line at `p` ahead of a write to it: for passes that write to random places of
