@@ -322,12 +322,33 @@ Influence_graph r_sphere_of_influence_graph(const PointRange& points, std::size_
 
   const double scale = sites.frame().scale;
   const Huge_page_vector<std::uint32_t> position = positions_of_points(input, sites);
+  // The radius of each site, in site order, then copied to its points in input order. Both passes
+  // read at random places of large arrays (coordinates in input order, sites in grid order); what
+  // a later iteration reads is fetched ahead, so that the misses overlap (at 10^6 points one pass
+  // over the points in input order took 0.4 s, a quarter of the graph).
+  struct Site_radius
+  {
+    double radius;
+    std::size_t witness;
+  };
+  const std::vector<std::size_t>& index = sites.input_index();
+  Huge_page_vector<Site_radius> site_radius(sites.size());
+  constexpr std::size_t ahead = 16;
+  for(std::size_t p = 0; p < sites.size(); ++p) {
+    if(p + ahead < sites.size()) {
+      prefetch_for_read(&input.exact.coordinate(index[p + ahead], 0));
+      prefetch_for_read(&input.exact.coordinate(index[witness[p + ahead]], 0));
+    }
+    const std::size_t w = index[witness[p]];
+    site_radius[p] = {input.exact.approximate_distance(index[p], w), w};
+  }
   resize_on_huge_pages(g.radius, input.number_of_points);
   resize_on_huge_pages(g.radius_witness, input.number_of_points);
   for(std::size_t i = 0; i < input.number_of_points; ++i) {
-    const std::size_t p = position[i];
-    g.radius[i] = input.exact.approximate_distance(sites.input_index()[p], sites.input_index()[witness[p]]);
-    g.radius_witness[i] = sites.input_index()[witness[p]];
+    if(i + ahead < input.number_of_points) prefetch_for_read(&site_radius[position[i + ahead]]);
+    const Site_radius& s = site_radius[position[i]];
+    g.radius[i] = s.radius;
+    g.radius_witness[i] = s.witness;
   }
   if(prune && !g.edges.empty()) {
     std::vector<double> lengths;
@@ -410,6 +431,8 @@ Nearest_neighbor_lists k_nearest_neighbors(const PointRange& points, std::size_t
   resize_on_huge_pages(lists.neighbors, input.number_of_points * k);
   const std::vector<std::size_t>& index = sites->input_index();
   sites->for_each_nearest_neighbors(k, [&](std::size_t p, const std::vector<std::uint32_t>& row) {
+    // the rows are written in grid order, to random places: the row of a later site is fetched ahead
+    if(p + 8 < index.size()) prefetch_for_write(lists.neighbors.data() + index[p + 8] * k);
     std::size_t* out = lists.neighbors.data() + index[p] * k;
     for(std::size_t j = 0; j < k; ++j) out[j] = index[row[j]];
   });

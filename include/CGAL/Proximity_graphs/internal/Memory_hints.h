@@ -163,6 +163,16 @@ void resize_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n)
   v.resize(n);
 }
 
+// Asks for the cache line at `p` ahead of a read: for passes that read at random places.
+inline void prefetch_for_read(const void* p)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(p, 0);
+#else
+  (void)p;
+#endif
+}
+
 // Asks for the cache line at `p` ahead of a write to it: for passes that write to random places of
 // large arrays, where waiting for each line in turn would dominate.
 inline void prefetch_for_write(const void* p)
