@@ -324,7 +324,7 @@ TEST_CASE("huge-page vectors behave as vectors", "[influence][internal]")
     for(std::size_t i = 0; i < n; ++i) same = same && copy[i] == std::uint32_t(i * 7) && v[i] == copy[i];
     CHECK(same);
 #if defined(__linux__)
-    if(n * sizeof(std::uint32_t) >= PGI::huge_page_bytes / 4)
+    if(n * sizeof(std::uint32_t) >= PGI::huge_page_threshold_bytes)
       CHECK(reinterpret_cast<std::uintptr_t>(v.data()) % PGI::huge_page_bytes == 0);
 #endif
     std::vector<std::uint32_t> plain(v.begin(), v.end());

@@ -15,7 +15,6 @@
 #include <limits>
 #include <memory>
 #include <new>
-#include <type_traits>
 #include <vector>
 
 #if defined(__linux__)
@@ -34,6 +33,8 @@ namespace internal {
 // has been written to yet. The advice is only a hint: without it, or on other systems, nothing
 // changes but the speed.
 constexpr std::size_t huge_page_bytes = std::size_t(2) << 20;
+// Smaller blocks keep 4 KiB pages: 32 faults or fewer, cheaper than zeroing a whole huge page.
+constexpr std::size_t huge_page_threshold_bytes = huge_page_bytes / 16;
 
 // The allocator of the package's large internal arrays: a block of at least 128 KiB is mapped on
 // its own, at a huge-page boundary and in whole huge pages, and advised before anything is written
@@ -91,7 +92,7 @@ private:
   static std::size_t mapped_bytes(std::size_t n)
   {
     const std::size_t bytes = n * sizeof(T);
-    if(bytes < huge_page_bytes / 16) return 0;
+    if(bytes < huge_page_threshold_bytes) return 0;
     return (bytes + huge_page_bytes - 1) & ~(huge_page_bytes - 1);
   }
 };
@@ -106,7 +107,7 @@ using Huge_page_vector = std::vector<T, Huge_page_allocator<T>>;
 inline void advise_huge_pages(const void* data, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if(bytes < huge_page_bytes / 16) return;
+  if(bytes < huge_page_threshold_bytes) return;
   const std::uintptr_t mask = ~std::uintptr_t(huge_page_bytes - 1);
   const std::uintptr_t first = reinterpret_cast<std::uintptr_t>(data);
   const std::uintptr_t begin = first & mask, end = (first + bytes + huge_page_bytes - 1) & mask;
@@ -132,32 +133,28 @@ std::size_t huge_page_capacity(std::size_t n)
 {
   constexpr std::size_t header = 32; // glibc's chunk header and size rounding
   const std::size_t bytes = n * sizeof(T);
-  if(bytes < huge_page_bytes / 16) return n;
+  if(bytes < huge_page_threshold_bytes) return n;
   const std::size_t pages = (bytes + header + huge_page_bytes - 1) / huge_page_bytes;
   return (std::max)(n, (pages * huge_page_bytes - header) / sizeof(T));
 }
 
 // `v.reserve(n)`, on huge pages as far as possible before it is first written; callers then fill it
-// (`resize`, `assign`, `push_back`) as usual. For the vectors the package returns, which have
-// `std::allocator`; its internal arrays use `Huge_page_vector`, which needs none of this.
-template <class T, class Allocator>
-void reserve_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n)
+// (`resize`, `assign`, `push_back`) as usual. For the `std::allocator` vectors the package returns;
+// its internal arrays are `Huge_page_vector`s, which need none of this.
+template <class T>
+void reserve_on_huge_pages(std::vector<T>& v, std::size_t n)
 {
   if(n <= v.capacity()) return;
-  std::vector<T, Allocator> fresh;
-  if constexpr(std::is_same<Allocator, Huge_page_allocator<T>>::value) {
-    fresh.reserve(n);
-  } else {
-    fresh.reserve(huge_page_capacity<T>(n));
-    advise_huge_pages(fresh.data(), fresh.capacity() * sizeof(T));
-  }
+  std::vector<T> fresh;
+  fresh.reserve(huge_page_capacity<T>(n));
+  advise_huge_pages(fresh.data(), fresh.capacity() * sizeof(T));
   fresh.insert(fresh.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
   v.swap(fresh);
 }
 
 // `v.resize(n)` (value-initialised elements) after `reserve_on_huge_pages(v, n)`.
-template <class T, class Allocator>
-void resize_on_huge_pages(std::vector<T, Allocator>& v, std::size_t n)
+template <class T>
+void resize_on_huge_pages(std::vector<T>& v, std::size_t n)
 {
   reserve_on_huge_pages(v, n);
   v.resize(n);
