@@ -14,12 +14,13 @@
 // `hash` is an order-dependent hash of the edge list, to compare outputs across versions and
 // between the sequential and the parallel code paths (`check=parallel_equals_sequential`).
 //
-// Usage: benchmark_lune_graphs_d [--quick] [--dataset NAME]... [--graph gabriel|rng|mst]...
+// Usage: benchmark_lune_graphs_d [--quick] [--dataset NAME]... [--graph gabriel|rng|mst|ncn5|ncn5_kd_tree]...
 //                                [--threads [N]] [--data DIR]
 //   datasets: uniform{4,8}_{2e4,1e5} uniform16_{2e3,2e4} subspace3in16_2e4 digits wine
 //             breast_cancer (default: all)
 //   --quick: uniform4_2e3 uniform8_2e3 uniform16_1e3 subspace3in16_2e3 wine (a smoke run)
-//   --graph: gabriel (default), rng, mst
+//   --graph: gabriel (default), rng, mst; ncn5: the 5 nearest centroid neighbours (edges i j, as
+//            listed), ncn5_kd_tree: the same through the kd-tree in every dimension
 //   --threads N: also the Parallel_tag version on N threads (default: all cores)
 //   --data DIR: the directory of the bundled data (default: the source tree's data/)
 //
@@ -31,6 +32,7 @@
 #include <CGAL/Epick_d.h>
 #include <CGAL/Proximity_graphs/euclidean_minimum_spanning_tree.h>
 #include <CGAL/Proximity_graphs/gabriel_graph.h>
+#include <CGAL/Proximity_graphs/nearest_centroid_neighbors.h>
 #include <CGAL/Proximity_graphs/relative_neighborhood_graph.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -158,7 +160,13 @@ Measure run(const std::string& graph, const std::vector<Point>& pts)
   Measure m;
   const double w = now(), c = cpu_now();
   PG::Edge_list g;
-  if(graph == "gabriel") g = PG::make_gabriel_graph<Tag>(pts);
+  if(graph == "ncn5" || graph == "ncn5_kd_tree") { // the lists as directed edges, i ascending, in the order chosen
+    const PG::Nearest_neighbor_lists l =
+      graph == "ncn5" ? PG::nearest_centroid_neighbors<Tag>(pts, 5)
+                      : PG::nearest_centroid_neighbors<Tag>(pts, 5, PG::parameters::spatial_index(PG::Spatial_index::kd_tree));
+    for(std::size_t i = 0; i < l.number_of_points; ++i)
+      for(const std::size_t* j = l.neighbors_begin(i); j != l.neighbors_end(i); ++j) g.edges.emplace_back(i, *j);
+  } else if(graph == "gabriel") g = PG::make_gabriel_graph<Tag>(pts);
   else if(graph == "rng") g = PG::make_relative_neighborhood_graph<Tag>(pts);
   else g = PG::make_euclidean_minimum_spanning_tree<Tag>(pts);
   m.wall = now() - w;
@@ -209,13 +217,16 @@ int main(int argc, char** argv)
       threads = int(std::max(1u, std::thread::hardware_concurrency()));
       if(i + 1 < argc && std::atoi(argv[i + 1]) > 0) threads = std::atoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: %s [--quick] [--dataset NAME]... [--graph gabriel|rng|mst]... [--threads [N]] "
+      std::fprintf(stderr, "usage: %s [--quick] [--dataset NAME]... [--graph gabriel|rng|mst|ncn5|ncn5_kd_tree]... [--threads [N]] "
                            "[--data DIR]\n", argv[0]);
       return 2;
     }
   }
   for(const std::string& g : graphs)
-    if(g != "gabriel" && g != "rng" && g != "mst") { std::fprintf(stderr, "unknown graph %s\n", g.c_str()); return 2; }
+    if(g != "gabriel" && g != "rng" && g != "mst" && g != "ncn5" && g != "ncn5_kd_tree") {
+      std::fprintf(stderr, "unknown graph %s\n", g.c_str());
+      return 2;
+    }
   if(graphs.empty()) graphs.push_back("gabriel");
   const std::vector<Dataset>& available = quick ? quick_sets : all;
   std::vector<Dataset> chosen;

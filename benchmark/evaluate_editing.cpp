@@ -32,6 +32,7 @@
 // clean-GRAPH-fF (graph cleaning: a sample goes when another class wins among its neighbours with at
 // least the share F of them; one round, or `-stable`: repeated until a round removes nothing).
 // The k-NN graph is used with k = 5: with k = 3 and F = 1/2 its cleaning would repeat wilson-k3.
+// ncn5: the 5 nearest centroid neighbours (nearest_centroid_neighbors()) as the graph.
 //
 // Usage: evaluate_editing [--quick] [--set NAME]... [--max-folds K] [--data DIR] [--threads N] [--seed S]
 //   --quick: 2 folds, iris and two_moons only (a smoke run)
@@ -139,6 +140,7 @@ std::vector<Method> all_methods()
   }
   for(bool stable : {false, true}) m.push_back(make_clean("rng", G::relative_neighborhood, 1, 2, stable));
   m.push_back(make_clean("knn5", G::k_nearest_neighbors, 1, 2, false, 5));
+  for(bool stable : {false, true}) m.push_back(make_clean("ncn5", G::nearest_centroid_neighbors, 1, 2, stable, 5));
   return m;
 }
 
@@ -402,28 +404,32 @@ std::size_t method_index(const std::vector<Method>& methods, const std::string& 
   return methods.size();
 }
 
-bool uses_knn_graph(const Method& m) { return m.graph == PG::Training_graph::k_nearest_neighbors; }
+bool uses_neighbor_lists(const Method& m)
+{
+  return m.graph == PG::Training_graph::k_nearest_neighbors || m.graph == PG::Training_graph::nearest_centroid_neighbors;
+}
 
 // The goal at the highest noise level: the best graph method beats 1-NN by at least 5
 // accuracy points and matches or beats Wilson's editing. Checked twice: over the geometric graphs
-// (Delaunay, Gabriel, RNG) and over all graph methods, the k-NN graph included (cleaning with the
-// k-NN graph is close to Wilson's editing with that k).
+// (Delaunay, Gabriel, RNG) and over all graph methods, the neighbour lists included (the k nearest
+// neighbours, whose cleaning is close to Wilson's editing with that k, and the k nearest centroid
+// neighbours).
 void print_goal(const std::string& set, const std::vector<Method>& methods, const Run_options& options,
                 const Set_scores& scores)
 {
   const std::vector<Score>& at = scores.back();
   const double plain = at[method_index(methods, "1nn")].accuracy, wilson = at[method_index(methods, "wilson-k3")].accuracy;
-  for(bool with_knn : {false, true}) {
+  for(bool with_lists : {false, true}) {
     std::size_t best = methods.size();
     for(std::size_t m = 0; m < methods.size(); ++m)
-      if(is_graph_method(methods[m]) && (with_knn || !uses_knn_graph(methods[m])) && at[m].available &&
+      if(is_graph_method(methods[m]) && (with_lists || !uses_neighbor_lists(methods[m])) && at[m].available &&
          (best == methods.size() || at[m].accuracy > at[best].accuracy))
         best = m;
     const double gain = at[best].accuracy - plain, margin = 1e-9; // the accuracies are means of exact fractions
     const bool holds = gain >= 0.05 - margin && at[best].accuracy >= wilson - margin;
     std::printf("goal set=%s noise=%.2f graphs=%s best=%s accuracy=%.3f plain=%.3f wilson=%.3f gain=%+.3f "
                 "vs_wilson=%+.3f holds=%s\n",
-                set.c_str(), options.noises.back(), with_knn ? "all" : "geometric", methods[best].name.c_str(),
+                set.c_str(), options.noises.back(), with_lists ? "all" : "geometric", methods[best].name.c_str(),
                 at[best].accuracy, plain, wilson, gain, at[best].accuracy - wilson, holds ? "yes" : "no");
   }
 }

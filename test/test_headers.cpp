@@ -13,6 +13,7 @@
 #include <CGAL/Proximity_graphs/distance_predicates.h>
 #include <CGAL/Proximity_graphs/edge_pruning.h>
 #include <CGAL/Proximity_graphs/k_nearest_neighbor_graph.h>
+#include <CGAL/Proximity_graphs/nearest_centroid_neighbors.h>
 #include <CGAL/Proximity_graphs/shortest_paths.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/unit_disk_graph.h>

@@ -145,7 +145,14 @@ TEST_CASE("kernels and dimensions agree", "[influence][api]")
   const PG::Nearest_neighbor_lists knn = PG::k_nearest_neighbors(pts, 5);
   CHECK(PG::k_nearest_neighbors(dynamic, 5).neighbors == knn.neighbors);
   CHECK(PG::k_nearest_neighbors(exact_dynamic, 5).neighbors == knn.neighbors);
+  const PG::Nearest_neighbor_lists ncn = PG::nearest_centroid_neighbors(pts, 5);
+  CHECK(PG::nearest_centroid_neighbors(exact, 5).neighbors == ncn.neighbors);
+  CHECK(PG::nearest_centroid_neighbors(simple, 5).neighbors == ncn.neighbors);
+  CHECK(PG::nearest_centroid_neighbors(dynamic, 5).neighbors == ncn.neighbors);
+  CHECK(PG::nearest_centroid_neighbors(exact_dynamic, 5).neighbors == ncn.neighbors);
+  for(std::size_t i = 0; i < pts.size(); ++i) CHECK(ncn.neighbors_of(i).front() == knn.neighbors_of(i).front());
   for(PG::Spatial_index index : {PG::Spatial_index::grid, PG::Spatial_index::kd_tree}) {
+    CHECK(PG::nearest_centroid_neighbors(pts, 5, PG::parameters::spatial_index(index)).neighbors == ncn.neighbors);
     CHECK(PG::make_r_sphere_of_influence_graph(pts, 2, PG::parameters::spatial_index(index)).edges == sig);
     CHECK(PG::make_unit_disk_graph(pts, 0.1, PG::parameters::spatial_index(index)).edges == udg);
     CHECK(PG::k_nearest_neighbors(pts, 5, PG::parameters::spatial_index(index)).neighbors == knn.neighbors);
@@ -188,6 +195,9 @@ TEST_CASE("bad input and parameters throw Invalid_input", "[influence][errors]")
   CHECK_NOTHROW(PG::make_r_sphere_of_influence_graph(three, 2));
   CHECK_THROWS_AS(PG::k_nearest_neighbors(three, 3), PG::Invalid_input);
   CHECK_THROWS_AS(PG::k_nearest_neighbors(three, 0), PG::Invalid_input);
+  CHECK_THROWS_AS(PG::nearest_centroid_neighbors(three, 3), PG::Invalid_input);
+  CHECK_THROWS_AS(PG::nearest_centroid_neighbors(three, 0), PG::Invalid_input);
+  CHECK(PG::nearest_centroid_neighbors(three, 2).neighbors == std::vector<std::size_t>{1, 2, 0, 2, 0, 1});
   CHECK_THROWS_AS(PG::make_unit_disk_graph(three, 0.0), PG::Invalid_input);
   CHECK_THROWS_AS(PG::make_unit_disk_graph(three, -1.0), PG::Invalid_input);
   CHECK_THROWS_AS(PG::make_unit_disk_graph(three, std::numeric_limits<double>::quiet_NaN()), PG::Invalid_input);
@@ -203,6 +213,11 @@ TEST_CASE("bad input and parameters throw Invalid_input", "[influence][errors]")
   }
   const std::vector<KD::Point_d> mixed = {point_d({0, 0, 0}), point_d({1, 0, 0}), point_d({0, 1, 0, 0})};
   CHECK_THROWS_AS(PG::k_nearest_neighbors(mixed, 1), PG::Invalid_input);
+  CHECK_THROWS_AS(PG::nearest_centroid_neighbors(mixed, 1), PG::Invalid_input);
+  CHECK_THROWS_AS(PG::nearest_centroid_neighbors(nan, 1), PG::Invalid_input);
+  const std::vector<K::Point_2> twice = {{0, 0}, {1, 0}, {0, 0}};
+  CHECK_THROWS_AS(PG::nearest_centroid_neighbors(twice, 1, PG::parameters::duplicates(PG::Duplicates_policy::reject)),
+                  PG::Invalid_input);
   // Fewer than two sites: no edge, no error, for the unit disk graph.
   CHECK(PG::make_unit_disk_graph(std::vector<K::Point_2>{{1, 1}, {1, 1}}, 1.0).edges.empty());
 }
@@ -231,6 +246,8 @@ TEST_CASE("parallel runs give the sequential result", "[influence][parallel]")
         PG::make_r_sphere_of_influence_graph(pts, 3, PG::parameters::prune_factor(1.0)).edges);
   CHECK(PG::make_unit_disk_graph<CGAL::Parallel_if_available_tag>(pts, 0.03).edges == PG::make_unit_disk_graph(pts, 0.03).edges);
   CHECK(PG::k_nearest_neighbors<CGAL::Parallel_if_available_tag>(pts, 8).neighbors == PG::k_nearest_neighbors(pts, 8).neighbors);
+  CHECK(PG::nearest_centroid_neighbors<CGAL::Parallel_if_available_tag>(pts, 8).neighbors ==
+        PG::nearest_centroid_neighbors(pts, 8).neighbors);
 }
 
 TEST_CASE("hop-weighted shortest paths", "[influence][paths]")

@@ -67,7 +67,8 @@ const Graph_name graph_names[] = {{"delaunay", PG::Training_graph::delaunay},
                                   {"gabriel", PG::Training_graph::gabriel},
                                   {"rng", PG::Training_graph::relative_neighborhood},
                                   {"sig", PG::Training_graph::sphere_of_influence},
-                                  {"knn", PG::Training_graph::k_nearest_neighbors}};
+                                  {"knn", PG::Training_graph::k_nearest_neighbors},
+                                  {"ncn", PG::Training_graph::nearest_centroid_neighbors}};
 
 std::string command_name(Command c)
 {
@@ -130,7 +131,7 @@ Training_options parse_arguments(int argc, char** argv)
   if(o.command == Command::classify) return o;
   if(o.graph.empty())
     throw Cli_error(cmd + " needs --graph " +
-                    (o.command == Command::edit ? "delaunay|gabriel|rng|wilson" : "delaunay|gabriel|rng|sig|knn"));
+                    (o.command == Command::edit ? "delaunay|gabriel|rng|wilson" : "delaunay|gabriel|rng|sig|knn|ncn"));
   return o;
 }
 
@@ -147,7 +148,7 @@ PG::Training_graph_options graph_options(const Training_options& o)
       return g;
     }
   throw Cli_error("unknown graph " + internal::quoted_token(o.graph) + " for " + command_name(o.command) +
-                  " (choose " + (editing ? "delaunay, gabriel, rng or wilson" : "delaunay, gabriel, rng, sig or knn") +
+                  " (choose " + (editing ? "delaunay, gabriel, rng or wilson" : "delaunay, gabriel, rng, sig, knn or ncn") +
                   ")");
 }
 
@@ -332,7 +333,8 @@ void print_classification_help(std::FILE* out)
              "                            Wilson's editing with the k nearest rows (--k, 3)\n"
              "  clean --graph G TRAIN     prints the rows kept by cleaning: a row goes when\n"
              "                            another label wins among its neighbours in G\n"
-             "                            (delaunay, gabriel, rng, sig with --r, knn with --k)\n"
+             "                            (delaunay, gabriel, rng, sig with --r, knn with --k,\n"
+             "                            ncn: the k nearest centroid neighbours, --k)\n"
              "      --fraction F          ... and holds at least F of them (0.5, 2/3; exact)\n"
              "      --rounds N|all        repeat on the rows left, N times at most (1)\n"
              "  classify [--k K] TRAIN QUERY\n"

@@ -63,7 +63,7 @@ const char* const version = "0.1.0";
 // ---------------------------------------------------------------------------------------------
 // The graphs
 
-enum class Graph_kind { delaunay, delaunay_triangulation, gabriel, rng, beta, sig, rsig, udg, mst, knn };
+enum class Graph_kind { delaunay, delaunay_triangulation, gabriel, rng, beta, sig, rsig, udg, mst, knn, ncn };
 
 // The graph options, as bits of Graph_info::options (those that apply) and ::required.
 enum Graph_option : unsigned
@@ -174,6 +174,13 @@ inline const std::vector<Graph_info>& graph_table()
      "graph with --symmetric (pq iff q is among the K nearest of p or p among\n"
      "those of q) or --mutual (iff both).",
      option_k | option_symmetric | option_mutual, option_k, "--k K (an integer >= 1)", 2, any_dimension},
+    {Graph_kind::ncn, "ncn",
+     "k nearest centroid neighbours (needs --k K), in any dimension: the\n"
+     "nearest other point, then each time the point that brings the centroid\n"
+     "of those chosen nearest to i (equal distances: the lower index), in the\n"
+     "order chosen. Written as directed edges 'i j' like knn, or undirected\n"
+     "with --symmetric or --mutual.",
+     option_k | option_symmetric | option_mutual, option_k, "--k K (an integer >= 1)", 2, any_dimension},
   };
   return table;
 }
@@ -262,8 +269,8 @@ inline void print_help(std::FILE* out)
        "\n"
        "Computes a proximity graph of a set of points and writes its edges: 2D or 3D\n"
        "points for the graphs built on a Delaunay triangulation, points of any\n"
-       "dimension for sig, rsig, udg and knn. All decisions are exact with respect\n"
-       "to the input coordinates.\n"
+       "dimension for sig, rsig, udg, knn and ncn. All decisions are exact with\n"
+       "respect to the input coordinates.\n"
        "\n"
        "GRAPH is one of:\n";
   for(const Graph_info& g : graph_table()) {
@@ -321,11 +328,11 @@ inline void print_help(std::FILE* out)
        "                          a fraction such as 1/3 with --exact-input)\n"
        "  --strict                sig, rsig, udg: an edge needs a distance strictly\n"
        "                          below the bound (default: equal distances give edges)\n"
-       "  --k K                   the number of neighbours of the knn graph, an integer\n"
+       "  --k K                   the number of neighbours of knn and ncn, an integer\n"
        "                          >= 1 (required); needs more than K distinct points\n"
-       "  --symmetric             knn: the undirected graph where pq is an edge if\n"
+       "  --symmetric             knn, ncn: the undirected graph where pq is an edge if\n"
        "                          either point is among the K nearest of the other\n"
-       "  --mutual                knn: the undirected graph where pq is an edge if\n"
+       "  --mutual                knn, ncn: the undirected graph where pq is an edge if\n"
        "                          each point is among the K nearest of the other\n"
        "  --exact-input           read every coordinate exactly, as a rational number:\n"
        "                          0.1 is 1/10, and fractions such as 1/3 are allowed;\n"
@@ -826,9 +833,12 @@ Graph_result build_graph(const std::vector<Point>& points, const FT& beta, const
       result.take(PG::make_unit_disk_graph<Tag>(
         points, radius, PG::parameters::strict(o.strict).duplicates(duplicates_policy(o)).geom_traits(gt)));
       return result;
-    case Graph_kind::knn: {
-      const PG::Nearest_neighbor_lists lists =
-        PG::k_nearest_neighbors<Tag>(points, o.k, PG::parameters::duplicates(duplicates_policy(o)).geom_traits(gt));
+    case Graph_kind::knn:
+    case Graph_kind::ncn: {
+      const auto np = PG::parameters::duplicates(duplicates_policy(o)).geom_traits(gt);
+      const PG::Nearest_neighbor_lists lists = o.graph->kind == Graph_kind::knn
+                                                 ? PG::k_nearest_neighbors<Tag>(points, o.k, np)
+                                                 : PG::nearest_centroid_neighbors<Tag>(points, o.k, np);
       if(o.symmetric || o.mutual) {
         result.take(PG::k_nearest_neighbor_graph(lists, o.mutual ? PG::Knn_graph_kind::mutual
                                                                  : PG::Knn_graph_kind::symmetric));
@@ -1024,7 +1034,7 @@ int run_graph(const Options& o, Raw_points<Number>& raw, const Real_parameter<ty
     out.prune_threshold = result.prune_threshold;
     out.radius = &result.radius;
   }
-  if(o.graph->kind == Graph_kind::knn) {
+  if(o.graph->kind == Graph_kind::knn || o.graph->kind == Graph_kind::ncn) {
     out.mentions_direction = true;
     out.directed = result.directed;
   }

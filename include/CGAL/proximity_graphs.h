@@ -30,6 +30,7 @@
 #include <CGAL/Proximity_graphs/function_objects.h>
 #include <CGAL/Proximity_graphs/gabriel_graph.h>
 #include <CGAL/Proximity_graphs/k_nearest_neighbor_graph.h>
+#include <CGAL/Proximity_graphs/nearest_centroid_neighbors.h>
 #include <CGAL/Proximity_graphs/nearest_neighbor_classifier.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 #include <CGAL/Proximity_graphs/relative_neighborhood_graph.h>

@@ -49,6 +49,7 @@ set(PROXIMITY_GRAPH_CLI_TEST_CASES
   udg_exact
   knn_line
   knn_ties
+  ncn_line
   knn_formats
   any_dimension
   any_dimension_formats

@@ -630,6 +630,21 @@ case_knn_line() {
   grep -q 'merged 1 group of duplicate points' err || fail "merge note on stderr"
 }
 
+# The nearest centroid neighbours, k = 2: point 2 (at 3) has 1 (at 1) nearest, then r = 2*3 - 1 = 5
+# makes 3 (at 6) the second, where the k-NN has 0 (at 0); the other rows are those of knn.
+case_ncn_line() {
+  make_line5
+  run ncn --k 2 line5.txt
+  expect_rc 0 && expect_out '0 1\n0 2\n1 0\n1 2\n2 1\n2 3\n3 2\n3 4\n4 3\n4 2\n' && expect_empty_stderr || return
+  run ncn --k 2 --mutual line5.txt;  expect_rc 0 && expect_out '0 1\n1 2\n2 3\n3 4\n' || return
+  run ncn --k 2 --exact-input line5.txt
+  expect_rc 0 && expect_out '0 1\n0 2\n1 0\n1 2\n2 1\n2 3\n3 2\n3 4\n4 3\n4 2\n' || return
+  run ncn line5.txt
+  expect_error "proximity_graph: " "--k" || return
+  run ncn --k 5 line5.txt
+  expect_error "proximity_graph: " "distinct points"
+}
+
 case_knn_ties() {
   # The square with its centre: the centre is nearest to every corner, then the two adjacent
   # corners tie at distance 1 and the lower index comes first; the centre's four corners all
@@ -1089,6 +1104,13 @@ case_clean_line() {
   # With its 2 nearest as neighbours, sample 2 has 2 of 2 votes against it: even fraction 1 marks it.
   run clean --graph knn --k 2 --fraction 1 noisy_train.csv
   expect_out '0\n1\n3\n4\n5\n6\n7\n8\n' || return
+  # Nearest centroid neighbours, k = 3: sample 2 has 1, 3, 0 (all a). Sample 4 has 3, then 5
+  # (r = 2*4 - 3), then 2 before 6 (r = 4, a tie by index): b wins 2 to 1, so with fraction 1/2
+  # it goes, and sample 5 (4, 6, 3) too; with fraction 1 only sample 2 goes.
+  run clean --graph ncn --k 3 --fraction 1 noisy_train.csv
+  expect_out '0\n1\n3\n4\n5\n6\n7\n8\n' || return
+  run clean --graph ncn --k 3 --fraction 1/2 noisy_train.csv
+  expect_out '0\n1\n3\n6\n7\n8\n' || return
   run clean --graph sig --r 1 noisy_train.csv
   expect_rc 0
 }

@@ -1,7 +1,7 @@
 // Exact brute-force reference for the radius-based graphs: the r-sphere-of-influence
 // graph (r-SIG), the unit disk graph (UDG), the k-nearest-neighbour lists and their
-// symmetric and mutual graphs, and a checker for the interquartile pruning of r-SIG
-// edges.
+// symmetric and mutual graphs, the k nearest centroid neighbours, and a checker for the
+// interquartile pruning of r-SIG edges.
 //
 // Everything is computed from the definitions (doc/DESIGN, section 1) with GMP
 // rationals on the input coordinates, in any dimension: a point is a std::vector of
@@ -243,6 +243,41 @@ inline std::vector<std::string> check_pruning(const std::vector<Q>& squared_leng
 
 enum class Knn_kind { symmetric, mutual };
 
+// The k nearest centroid neighbours of `sites[a]` among the pairwise distinct `sites`, as
+// positions, in the order chosen: the j-th is the site, not a and not chosen yet, that minimises
+// the squared distance from sites[a] to the centroid of the j sites chosen with it; a tie goes to
+// the lowest position. O(k n d) rational operations.
+inline std::vector<std::size_t> centroid_neighbors_of(const Points& sites, std::size_t a, std::size_t k)
+{
+  const std::size_t m = sites.size(), d = sites[a].size();
+  if (k == 0 || k >= m) throw std::invalid_argument("influence oracle: k must be in 1 .. sites-1");
+  const Point& p = sites[a];
+  Point sum(d, Q(0));
+  std::vector<bool> taken(m, false);
+  taken[a] = true;
+  std::vector<std::size_t> out;
+  for (std::size_t j = 1; j <= k; ++j) {
+    std::size_t best = m;
+    Q best_d;
+    for (std::size_t b = 0; b < m; ++b) { // ascending: the first minimum wins ties
+      if (taken[b]) continue;
+      Q s(0);
+      for (std::size_t c = 0; c < d; ++c) {
+        const Q t = p[c] - (sum[c] + sites[b][c]) / Q(static_cast<long>(j));
+        s += t * t;
+      }
+      if (best == m || s < best_d) {
+        best = b;
+        best_d = s;
+      }
+    }
+    taken[best] = true;
+    for (std::size_t c = 0; c < d; ++c) sum[c] += sites[best][c];
+    out.push_back(best);
+  }
+  return out;
+}
+
 // All pairwise squared distances of the sites, and each site's other sites ordered
 // by (exact squared distance, index). Quadratic space; for small inputs.
 class Influence_oracle
@@ -353,6 +388,21 @@ public:
       const auto& o = order_[slot_[site_[i]]];
       for (std::size_t j = 0; j < k; ++j) rows[i].push_back(reps_[o[j]]);
     }
+    return rows;
+  }
+
+  /// The k nearest centroid neighbours of every input point, in the order chosen (duplicates
+  /// share their site's row); see `centroid_neighbors_of()`.
+  std::vector<std::vector<std::size_t>> nearest_centroid_neighbors(std::size_t k) const
+  {
+    require_rank(k, "k");
+    Points sites;
+    for (std::size_t r : reps_) sites.push_back(pts_[r]);
+    std::vector<std::vector<std::size_t>> by_slot(reps_.size());
+    for (std::size_t a = 0; a < reps_.size(); ++a)
+      for (std::size_t b : centroid_neighbors_of(sites, a, k)) by_slot[a].push_back(reps_[b]);
+    std::vector<std::vector<std::size_t>> rows(pts_.size());
+    for (std::size_t i = 0; i < pts_.size(); ++i) rows[i] = by_slot[slot_[site_[i]]];
     return rows;
   }
 

@@ -160,9 +160,11 @@ CO::Neighbors oracle_neighbors(const Arrays<D>& all, const std::vector<std::size
   case PG::Training_graph::relative_neighborhood: return CO::expand(q, pg_oracle::rng(pts, closed), true);
   case PG::Training_graph::sphere_of_influence:
     return CO::expand(q, pg_influence_oracle::Influence_oracle(pts).sphere_of_influence_graph(o.r, false), true);
-  case PG::Training_graph::k_nearest_neighbors: {
+  case PG::Training_graph::k_nearest_neighbors:
+  case PG::Training_graph::nearest_centroid_neighbors: {
     const pg_influence_oracle::Influence_oracle io(pts);
-    const auto rows = io.k_nearest_neighbors(o.k);
+    const auto rows = o.graph == PG::Training_graph::k_nearest_neighbors ? io.k_nearest_neighbors(o.k)
+                                                                          : io.nearest_centroid_neighbors(o.k);
     CO::Edges directed;
     for (std::size_t rep : io.representatives())
       for (std::size_t j : rows[rep]) directed.emplace_back(rep, j);
@@ -174,7 +176,7 @@ CO::Neighbors oracle_neighbors(const Arrays<D>& all, const std::vector<std::size
 
 std::string graph_name(const PG::Training_graph_options& o)
 {
-  static const char* names[] = {"delaunay", "gabriel", "rng", "rsig", "knn"};
+  static const char* names[] = {"delaunay", "gabriel", "rng", "rsig", "knn", "ncn"};
   std::ostringstream os;
   os << names[int(o.graph)] << (o.neighborhood == PG::Neighborhood::closed ? "-closed" : "") << " r=" << o.r
      << " k=" << o.k;
@@ -194,6 +196,8 @@ std::vector<PG::Training_graph_options> graph_choices(std::size_t dimension)
   o.r = 2; g.push_back(o);
   o.graph = PG::Training_graph::k_nearest_neighbors; o.k = 1; g.push_back(o);
   o.k = 3; g.push_back(o);
+  o.graph = PG::Training_graph::nearest_centroid_neighbors; g.push_back(o);
+  o.k = 5; g.push_back(o);
   return g;
 }
 
@@ -296,10 +300,10 @@ std::vector<std::string> check_input(const Arrays<D>& pts, std::mt19937_64& e)
     }
   }
 
-  // Cleaning: two graphs, three fractions, one round or until stable.
+  // Cleaning: four graphs, three fractions, one round or until stable.
   for (const auto& o : graph_choices(D)) {
     if (o.graph != PG::Training_graph::gabriel && o.graph != PG::Training_graph::k_nearest_neighbors &&
-        o.graph != PG::Training_graph::sphere_of_influence)
+        o.graph != PG::Training_graph::sphere_of_influence && o.graph != PG::Training_graph::nearest_centroid_neighbors)
       continue;
     for (const CO::Q f : {CO::Q(0), CO::Q(1, 2), CO::Q(2, 3)})
       for (std::size_t rounds : {std::size_t(1), std::size_t(0)}) {

@@ -29,6 +29,7 @@
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 #include <CGAL/Proximity_graphs/edge_pruning.h>
 #include <CGAL/Proximity_graphs/k_nearest_neighbor_graph.h>
+#include <CGAL/Proximity_graphs/nearest_centroid_neighbors.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/unit_disk_graph.h>
@@ -538,8 +539,8 @@ void compare_edge_list(const std::string& what, const PG::Edge_list& l, const Ed
   if (l.duplicate_groups != o.duplicate_groups()) pr.push_back(what + ": duplicate_groups differ");
 }
 
-void compare_lists(const std::string& what, const PG::Nearest_neighbor_lists& l, const O::Influence_oracle& o,
-                   std::size_t k, Problems& pr)
+void compare_rows(const std::string& what, const PG::Nearest_neighbor_lists& l, const O::Influence_oracle& o,
+                  std::size_t k, const std::vector<std::vector<std::size_t>>& rows, Problems& pr)
 {
   const std::size_t n = o.number_of_points();
   if (l.number_of_points != n || l.k != k || l.neighbors.size() != n * k) {
@@ -547,7 +548,6 @@ void compare_lists(const std::string& what, const PG::Nearest_neighbor_lists& l,
                  std::to_string(l.k) + ", " + std::to_string(l.neighbors.size()) + " entries)");
     return;
   }
-  const auto rows = o.k_nearest_neighbors(k);
   for (std::size_t i = 0; i < n; ++i) {
     const auto got = l.neighbors_of(i);
     if (got != rows[i]) {
@@ -557,6 +557,12 @@ void compare_lists(const std::string& what, const PG::Nearest_neighbor_lists& l,
     }
   }
   if (l.duplicate_groups != o.duplicate_groups()) pr.push_back(what + ": duplicate_groups differ");
+}
+
+void compare_lists(const std::string& what, const PG::Nearest_neighbor_lists& l, const O::Influence_oracle& o,
+                   std::size_t k, Problems& pr)
+{
+  compare_rows(what, l, o, k, o.k_nearest_neighbors(k), pr);
 }
 
 bool report(const std::string& description, const Problems& pr)
@@ -801,6 +807,34 @@ std::vector<double> udg_radii(const O::Influence_oracle& o, Engine& e, std::size
   return radii;
 }
 
+// The nearest centroid neighbours against the oracle: the kd-tree (the default up to 8 dimensions),
+// on some inputs also the scan, in parallel, and every row's first entry against the k-NN.
+template <class Pts>
+void ncn_checks(const Pts& pts, const O::Influence_oracle& o, const std::string& label, std::size_t k, bool full,
+                const Extras& x, Tally& t, Problems& pr)
+{
+  using Seq = CGAL::Sequential_tag;
+  const std::string what = label + "NCN k=" + std::to_string(k);
+  ++t.cases;
+  const auto rows = o.nearest_centroid_neighbors(k);
+  const PG::Nearest_neighbor_lists l = PG::nearest_centroid_neighbors<Seq>(pts, k);
+  compare_rows(what, l, o, k, rows, pr);
+  const auto nearest = o.k_nearest_neighbors(1);
+  for (std::size_t i = 0; i < o.number_of_points(); ++i)
+    if (rows[i].front() != nearest[i].front()) {
+      pr.push_back(what + ": the oracle's first centroid neighbour of " + std::to_string(i) + " is not its nearest");
+      break;
+    }
+  if (!full || !x.indices) return;
+  compare_rows(what + " scan",
+               PG::internal::nearest_centroid_neighbors<Seq>(pts, k, CGAL::parameters::default_values(),
+                                                             PG::internal::Centroid_search::scan),
+               o, k, rows, pr);
+#ifdef CGAL_LINKED_WITH_TBB
+  if (x.parallel) compare_rows(what + " Parallel_tag", PG::nearest_centroid_neighbors<CGAL::Parallel_tag>(pts, k), o, k, rows, pr);
+#endif
+}
+
 template <std::size_t D, class Pts>
 void knn_checks_one_kernel(const Pts& pts, const O::Influence_oracle& o, const std::string& label, bool full,
                            const Extras& x, Tally& t, Problems& pr)
@@ -813,12 +847,14 @@ void knn_checks_one_kernel(const Pts& pts, const O::Influence_oracle& o, const s
     if (k >= sites) {
       ++t.throwing;
       expect_invalid(what, [&] { PG::k_nearest_neighbors<Seq>(pts, k); }, pr);
+      expect_invalid(label + "NCN k=" + std::to_string(k), [&] { PG::nearest_centroid_neighbors<Seq>(pts, k); }, pr);
       expect_invalid(what + " graph", [&] { PG::make_k_nearest_neighbor_graph<Seq>(pts, k, PG::Knn_graph_kind::mutual); },
                      pr);
       continue;
     }
     const PG::Nearest_neighbor_lists l = PG::k_nearest_neighbors<Seq>(pts, k);
     compare_lists(what, l, o, k, pr);
+    ncn_checks(pts, o, label, k, full, x, t, pr);
     if (k + 1 < sites) {
       // A tie at the k-th distance (broken by index) for some site?
       for (std::size_t rep : o.representatives()) {
@@ -1245,6 +1281,68 @@ TEST_CASE("oracle: the line example and duplicates by hand", "[oracle][2d]")
   // r = 2: radii^2 2, 4, 4, 9; every pair is an edge, 3-5 by a tie of the squared test (13 = 4 + 9).
   CHECK(o.sphere_of_influence_graph(2, false).size() == 6);
   CHECK(o.sphere_of_influence_graph(2, true).size() == 6);
+}
+
+TEST_CASE("oracle and library: nearest centroid neighbours by hand", "[oracle][2d]")
+{
+  // From (0,0): (1,0) is nearest; then r = 2p - (1,0) = (-1,0) makes (-1.5,0) nearest; then
+  // r = 3p - (1,0) - (-1.5,0) = (0.5,0) makes (2,0) nearer than (0,3). The duplicate shares the row.
+  const pg_gen::Points<2> p = {{0, 0}, {1, 0}, {2, 0}, {-1.5, 0}, {0, 3}, {0, 0}};
+  const auto rows = O::Influence_oracle(p).nearest_centroid_neighbors(3);
+  CHECK(rows[0] == std::vector<std::size_t>{1, 3, 2});
+  CHECK(rows[4] == std::vector<std::size_t>{0, 1, 3}); // r = (0,6), then (-1,9)
+  CHECK(rows[5] == rows[0]);
+  // The cross around the origin: all four at distance 1 (lowest index), then the opposite arm
+  // (distance 0 from r), then a tie at distance 1 again.
+  const pg_gen::Points<2> c = {{0, 0}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  const auto cross = O::Influence_oracle(c).nearest_centroid_neighbors(3);
+  CHECK(cross[0] == std::vector<std::size_t>{1, 3, 2});
+  const auto lp = PG::nearest_centroid_neighbors(to_kernel<Main_kernel<2>, 2>(p), 3);
+  const auto lc = PG::nearest_centroid_neighbors(to_kernel<Main_kernel<2>, 2>(c), 3);
+  for (std::size_t i = 0; i < p.size(); ++i) CHECK(lp.neighbors_of(i) == rows[i]);
+  for (std::size_t i = 0; i < c.size(); ++i) CHECK(lc.neighbors_of(i) == cross[i]);
+  CHECK(lp.duplicate_groups == Groups{{0, 5}});
+  CHECK_THROWS_AS(PG::nearest_centroid_neighbors(to_kernel<Main_kernel<2>, 2>(c), 0), PG::Invalid_input);
+  CHECK_THROWS_AS(PG::nearest_centroid_neighbors(to_kernel<Main_kernel<2>, 2>(c), 5), PG::Invalid_input);
+}
+
+// Larger inputs, where the quadratic oracle is too slow: the rows of sampled sites against the
+// definition, on a grid with ties everywhere (kd-tree in 3D) and on 16D points (scan and kd-tree).
+TEST_CASE("nearest centroid neighbours of sampled sites on larger inputs", "[3d][ncn]")
+{
+  std::vector<Main_kernel<3>::Point_3> grid;
+  pg_gen::Points<3> raw;
+  for (int x = 0; x < 16; ++x)
+    for (int y = 0; y < 16; ++y)
+      for (int z = 0; z < 12; ++z) {
+        raw.push_back({double(x), double(y), double(z)});
+        grid.emplace_back(x, y, z);
+      }
+  const O::Points exact = O::to_points(raw);
+  const auto lists = PG::nearest_centroid_neighbors(grid, 6);
+  pg_gen::Engine e(23);
+  for (int s = 0; s < 40; ++s) {
+    const std::size_t a = std::size_t(pg_gen::random_int(e, 0, (long long)raw.size() - 1));
+    REQUIRE(lists.neighbors_of(a) == O::centroid_neighbors_of(exact, a, 6));
+  }
+  typedef CGAL::Epick_d<CGAL::Dimension_tag<16>> K16;
+  std::vector<K16::Point_d> high;
+  O::Points high_exact;
+  for (int i = 0; i < 1500; ++i) {
+    std::vector<double> c(16);
+    for (double& x : c) x = std::round(pg_gen::random_real(e, -4, 4)) / 2; // many ties
+    high.emplace_back(c.begin(), c.end());
+    O::Point q;
+    for (double x : c) q.push_back(O::Q(x));
+    high_exact.push_back(q);
+  }
+  const auto scan = PG::nearest_centroid_neighbors(high, 4);
+  REQUIRE(scan.duplicate_groups.empty()); // 9^16 cells: no duplicates with this seed
+  CHECK(PG::nearest_centroid_neighbors(high, 4, P::spatial_index(PG::Spatial_index::kd_tree)).neighbors == scan.neighbors);
+  for (int s = 0; s < 40; ++s) {
+    const std::size_t a = std::size_t(pg_gen::random_int(e, 0, 1499));
+    REQUIRE(scan.neighbors_of(a) == O::centroid_neighbors_of(high_exact, a, 4));
+  }
 }
 
 TEST_CASE("oracle: the line example in 3D; filtered radii against the oracle", "[oracle][3d]")

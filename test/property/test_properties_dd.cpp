@@ -15,6 +15,8 @@
 // The Delaunay graph of Point_d (through CGAL's dD Delaunay triangulation, d <= 6) is
 // checked in 4, 5 and 6 dimensions against the exact LP oracle of
 // test/oracle/delaunay_oracle_dd.h (see the section at the end of this file).
+// The nearest centroid neighbours are checked on the same generated and rational inputs
+// against test/oracle/influence_oracle.h, with the kd-tree and with the scan.
 //
 // Catch2 tags: [4d], [5d], [6d], [8d], [16d] (one CTest entry each); within them [sweep]
 // (generated inputs), [exact] (rational input with Epeck_d), [large] (invariants on
@@ -30,6 +32,7 @@
 #include "generators/rational_generators.h"
 #include "oracle/delaunay_oracle_dd.h"
 #include "oracle/exact_oracle.h"
+#include "oracle/influence_oracle.h"
 #include "oracle/lune_oracle_dd.h"
 
 #include <CGAL/Epeck_d.h>
@@ -795,6 +798,32 @@ void expect_invalid(const std::string& what, F&& f, Problems& pr)
   }
 }
 
+// The nearest centroid neighbours (k = 1 and 3) against the influence oracle, with each search: the
+// default (the kd-tree up to 8 dimensions, the scan above), the kd-tree and the scan.
+template <class Pts, class Raw>
+void check_centroid_neighbors(const Pts& pts, const Raw& raw, Problems& pr)
+{
+  namespace I = PG::internal;
+  const pg_influence_oracle::Influence_oracle io(raw);
+  for (std::size_t k : {std::size_t(1), std::size_t(3)}) {
+    const std::string what = "NCN k=" + std::to_string(k);
+    if (k >= io.number_of_sites()) {
+      expect_invalid(what, [&] { PG::nearest_centroid_neighbors(pts, k); }, pr);
+      continue;
+    }
+    const auto rows = io.nearest_centroid_neighbors(k);
+    for (I::Centroid_search how : {I::Centroid_search::automatic, I::Centroid_search::kd_tree, I::Centroid_search::scan}) {
+      const PG::Nearest_neighbor_lists l =
+        I::nearest_centroid_neighbors<CGAL::Sequential_tag>(pts, k, CGAL::parameters::default_values(), how);
+      for (std::size_t i = 0; i < rows.size(); ++i)
+        if (l.neighbors_of(i) != rows[i]) {
+          pr.push_back(what + " (search " + std::to_string(int(how)) + "): row " + std::to_string(i) + " differs");
+          break;
+        }
+    }
+  }
+}
+
 std::string seconds_since(std::chrono::steady_clock::time_point start)
 {
   char buf[32];
@@ -1027,6 +1056,7 @@ Tally sweep(std::size_t count)
         check_kernel<CGAL::Parallel_tag, Kd<D>>("Parallel_tag vs Sequential_tag: ", pts, o, graphs, lib, false, pr);
 #endif
       if (x.forms) check_forms<D>(pts, o, graphs, expected, pr);
+      check_centroid_neighbors(pts, in.points, pr);
       if (x.cross_check && in.points.size() <= 14) {
         cross_check_oracles<D>(in.points, o, graphs, expected, pr);
         ++t.cross_checked;
@@ -1075,6 +1105,7 @@ Tally rational_sweep(std::size_t count)
       }
       check_kernel<CGAL::Sequential_tag, Ked<D>>("", to_exact_kernel<Ked<D>, D>(in.points), o, graphs, expected, true,
                                                  pr);
+      check_centroid_neighbors(to_exact_kernel<Ked<D>, D>(in.points), in.points, pr);
       if (dynamic)
         check_kernel<CGAL::Sequential_tag, Kedyn>("Epeck_d<Dynamic_dimension_tag>: ",
                                                   to_exact_kernel<Kedyn, D>(in.points), o, graphs, expected, true, pr);

@@ -71,7 +71,8 @@ private:
 /*!
 \ingroup PkgProximityGraphsRef
 
-The k nearest other sites of every input point: what `k_nearest_neighbors()` returns.
+The k nearest other sites of every input point: what `k_nearest_neighbors()` returns (and, with
+the sites in the order chosen, `nearest_centroid_neighbors()`).
 
 Row `i` (`neighbors_of(i)`) lists the k sites nearest to input point `i`, nearest first, each
 by its input index (the lowest index of its group of coincident points). Equal distances are

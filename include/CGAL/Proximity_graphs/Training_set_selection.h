@@ -28,7 +28,8 @@ enum class Training_graph
   gabriel,               ///< the Gabriel graph
   relative_neighborhood, ///< the relative neighbourhood graph
   sphere_of_influence,   ///< the r-sphere-of-influence graph (closed test)
-  k_nearest_neighbors    ///< the k nearest other sites of each sample (directed)
+  k_nearest_neighbors,   ///< the k nearest other sites of each sample (directed)
+  nearest_centroid_neighbors ///< the k nearest centroid neighbours of each sample (directed; see `nearest_centroid_neighbors()`)
 };
 
 /*!
@@ -46,7 +47,7 @@ struct Training_graph_options
   Neighborhood neighborhood = Neighborhood::open;
   /// r of the r-sphere-of-influence graph, at least 1
   std::size_t r = 1;
-  /// k of the nearest-neighbour graph, at least 1
+  /// k of the nearest-neighbour and nearest-centroid-neighbour graphs, at least 1
   std::size_t k = 3;
 };
 

@@ -21,8 +21,8 @@ namespace Proximity_graphs {
 \ingroup PkgProximityGraphsRef
 
 the neighbours of every sample of `points` in the graph of `graph`: the other samples at the same
-place, and every sample at a site adjacent to the sample's site (for `Training_graph::k_nearest_neighbors`,
-the samples at the k sites nearest to it). Pass the result to `edit_training_set()` or
+place, and every sample at a site adjacent to the sample's site (for `Training_graph::k_nearest_neighbors`
+and `Training_graph::nearest_centroid_neighbors`, the samples at the k sites of its list). Pass the result to `edit_training_set()` or
 `clean_training_set()` to apply several rules to one graph.
 
 \tparam ConcurrencyTag passed to the graph construction

@@ -183,6 +183,24 @@ public:
     }));
   }
 
+  // D(p, centroid of C + a) against D(p, centroid of C + b), C the `count` points at `chosen`:
+  // with m = count + 1 and r = m p - sum(C), m^2 times each distance is D(r,a) and D(r,b), whose
+  // difference is (b - a).(2r - a - b), of degree 2 in the coordinates.
+  Comparison_result compare_centroid_distance(std::size_t p, const std::size_t* chosen, std::size_t count, std::size_t a,
+                                              std::size_t b) const
+  {
+    const FT m(double(count + 1));
+    return to_comparison(sign_of([&](const auto& cv) {
+      auto s = cv(coordinate(a, 0)) - cv(coordinate(a, 0)); // 0 in the number type of cv
+      for(int k = 0; k < d_; ++k) {
+        auto r = cv(m) * cv(coordinate(p, k));
+        for(std::size_t c = 0; c < count; ++c) r = r - cv(coordinate(chosen[c], k));
+        s = s + (cv(coordinate(b, k)) - cv(coordinate(a, k))) * (r + r - cv(coordinate(a, k)) - cv(coordinate(b, k)));
+      }
+      return s;
+    }));
+  }
+
   // D(a,b) against D(c,d).
   Comparison_result compare_lengths(std::size_t a, std::size_t b, std::size_t c, std::size_t d) const
   {

@@ -16,6 +16,7 @@
 #include <CGAL/Proximity_graphs/internal/Class_votes.h>
 #include <CGAL/Proximity_graphs/internal/Graph_front_end.h>
 #include <CGAL/Proximity_graphs/k_nearest_neighbor_graph.h>
+#include <CGAL/Proximity_graphs/nearest_centroid_neighbors.h>
 #include <CGAL/Proximity_graphs/relative_neighborhood_graph.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 
@@ -90,8 +91,11 @@ std::vector<std::vector<std::size_t>> training_neighbors(const PointRange& range
     groups = g.duplicate_groups;
     break;
   }
-  case Training_graph::k_nearest_neighbors: {
-    const Nearest_neighbor_lists lists = k_nearest_neighbors<ConcurrencyTag>(range, options.k, np);
+  case Training_graph::k_nearest_neighbors:
+  case Training_graph::nearest_centroid_neighbors: {
+    const Nearest_neighbor_lists lists = options.graph == Training_graph::k_nearest_neighbors
+                                           ? k_nearest_neighbors<ConcurrencyTag>(range, options.k, np)
+                                           : nearest_centroid_neighbors<ConcurrencyTag>(range, options.k, np);
     groups = lists.duplicate_groups;
     std::vector<char> is_member(n, 0);
     for(const auto& g : groups)
