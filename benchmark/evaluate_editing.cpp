@@ -12,13 +12,15 @@
 //   set=iris noise=0.10 method=clean-gabriel-f2/3 accuracy=0.953 kept=0.871 seconds=0.12
 //
 // accuracy is the mean over the folds of the share of the test fold that 1-NN
-// (Nearest_neighbor_classifier, k = 1) trained on the selected samples classifies right; kept is the
-// mean share of the training fold that the method keeps; seconds is the wall time of the method
-// over all folds, selection and classification of the test folds (a graph is built once per fold and
-// shared by the methods and noise levels that use it: the first of them pays for it). A method that cannot run on a set
-// (the Delaunay graph in a dimension it does not support) prints accuracy=n/a. Then `goal` lines
-// (per set, at 10 % noise: does the best graph method beat plain 1-NN by 5 points and match Wilson's
-// editing?), `total_seconds=...`, and a Markdown table of accuracy (kept share) per method and set.
+// (Nearest_neighbor_classifier, k = 1) trained on the selected samples classifies right; kept is
+// the mean share of the training fold that the method keeps; seconds is the wall time of the method
+// over all folds, selection and classification of the test folds (a graph is built once per fold
+// and shared by the methods and noise levels that use it: the first of them pays for it). A method
+// that cannot run on a set (the Delaunay graph in a dimension it does not support) prints
+// accuracy=n/a. Then `goal` lines (per set, at 10 % noise: does the best graph method beat plain
+// 1-NN by 5 points and match Wilson's editing? with the standard error of the per-fold difference
+// to Wilson), `total_seconds=...`, and a Markdown table of accuracy (kept share) per method and
+// set.
 //
 // Protocol: stratified 10-fold cross-validation (each class dealt round-robin to the folds after a
 // shuffle with the printed seed); the features are z-scored with the mean and standard deviation of
@@ -32,7 +34,8 @@
 // clean-GRAPH-fF (graph cleaning: a sample goes when another class wins among its neighbours with at
 // least the share F of them; one round, or `-stable`: repeated until a round removes nothing).
 // The k-NN graph is used with k = 5: with k = 3 and F = 1/2 its cleaning would repeat wilson-k3.
-// ncn5: the 5 nearest centroid neighbours (nearest_centroid_neighbors()) as the graph.
+// ncnK: the K nearest centroid neighbours (nearest_centroid_neighbors()) as the graph, K = 3 and 5,
+// cleaned until stable.
 //
 // Usage: evaluate_editing [--quick] [--set NAME]... [--max-folds K] [--data DIR] [--threads N] [--seed S]
 //   --quick: 2 folds, iris and two_moons only (a smoke run)
@@ -140,7 +143,8 @@ std::vector<Method> all_methods()
   }
   for(bool stable : {false, true}) m.push_back(make_clean("rng", G::relative_neighborhood, 1, 2, stable));
   m.push_back(make_clean("knn5", G::k_nearest_neighbors, 1, 2, false, 5));
-  for(bool stable : {false, true}) m.push_back(make_clean("ncn5", G::nearest_centroid_neighbors, 1, 2, stable, 5));
+  for(std::size_t k : {3, 5})
+    m.push_back(make_clean("ncn" + std::to_string(k), G::nearest_centroid_neighbors, 1, 2, true, k));
   return m;
 }
 
@@ -290,6 +294,7 @@ struct Score
 {
   bool available = true;
   double accuracy = 0, kept = 0, seconds = 0;
+  std::vector<double> fold_accuracy; // per fold, for paired comparisons
 };
 
 // One fold, prepared for every method: the standardized training and test points and the labels.
@@ -336,6 +341,7 @@ void run_fold(const Method& m, const Fold<Point>& fold, const std::vector<std::s
   } // an empty selection classifies nothing right
   score.seconds += now() - start;
   score.accuracy += double(right) / double(fold.test.size());
+  score.fold_accuracy.push_back(double(right) / double(fold.test.size()));
   score.kept += double(kept.size()) / double(fold.train.size());
 }
 
@@ -427,10 +433,18 @@ void print_goal(const std::string& set, const std::vector<Method>& methods, cons
         best = m;
     const double gain = at[best].accuracy - plain, margin = 1e-9; // the accuracies are means of exact fractions
     const bool holds = gain >= 0.05 - margin && at[best].accuracy >= wilson - margin;
+    // The standard error of the mean per-fold difference to Wilson's editing (same folds, same flips).
+    const std::vector<double>& a = at[best].fold_accuracy;
+    const std::vector<double>& w = at[method_index(methods, "wilson-k3")].fold_accuracy;
+    double sum = 0, squares = 0;
+    for(std::size_t f = 0; f < a.size(); ++f) sum += a[f] - w[f];
+    const double mean = sum / double(a.size());
+    for(std::size_t f = 0; f < a.size(); ++f) squares += (a[f] - w[f] - mean) * (a[f] - w[f] - mean);
+    const double error = a.size() > 1 ? std::sqrt(squares / double(a.size() - 1) / double(a.size())) : 0.0;
     std::printf("goal set=%s noise=%.2f graphs=%s best=%s accuracy=%.3f plain=%.3f wilson=%.3f gain=%+.3f "
-                "vs_wilson=%+.3f holds=%s\n",
+                "vs_wilson=%+.3f vs_wilson_standard_error=%.3f holds=%s\n",
                 set.c_str(), options.noises.back(), with_lists ? "all" : "geometric", methods[best].name.c_str(),
-                at[best].accuracy, plain, wilson, gain, at[best].accuracy - wilson, holds ? "yes" : "no");
+                at[best].accuracy, plain, wilson, gain, at[best].accuracy - wilson, error, holds ? "yes" : "no");
   }
 }
 

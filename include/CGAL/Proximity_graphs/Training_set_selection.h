@@ -24,12 +24,12 @@ The proximity graph that defines the neighbours of a training sample for editing
 */
 enum class Training_graph
 {
-  delaunay,              ///< the Delaunay graph (empty-sphere definition); its editing keeps the 1-NN decision unchanged
-  gabriel,               ///< the Gabriel graph
-  relative_neighborhood, ///< the relative neighbourhood graph
-  sphere_of_influence,   ///< the r-sphere-of-influence graph (closed test)
-  k_nearest_neighbors,   ///< the k nearest other sites of each sample (directed)
-  nearest_centroid_neighbors ///< the k nearest centroid neighbours of each sample (directed; see `nearest_centroid_neighbors()`)
+  delaunay,                  ///< the Delaunay graph (empty-sphere definition); its editing keeps the 1-NN decision unchanged
+  gabriel,                   ///< the Gabriel graph
+  relative_neighborhood,     ///< the relative neighbourhood graph
+  sphere_of_influence,       ///< the r-sphere-of-influence graph (closed test)
+  k_nearest_neighbors,       ///< the k nearest other sites of each sample (directed)
+  nearest_centroid_neighbors ///< the k nearest centroid neighbours of each sample (directed, see `nearest_centroid_neighbors()`)
 };
 
 /*!

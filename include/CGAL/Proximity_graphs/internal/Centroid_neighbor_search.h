@@ -48,12 +48,24 @@ public:
   Centroid_neighbor_search(const Input_sites<FT>& input, bool kd_tree)
     : input_(input), d_(input.d), n_(input.size()), root_d_(std::sqrt(double(input.d)) * (1 + 4 * unit))
   {
+    // The approximate coordinates are scaled by a power of two that brings the largest to [1/2, 1),
+    // so that neither r nor the squared distances overflow or underflow for huge or tiny input (the
+    // comparisons do not change under scaling, and a power of two scales exactly, except for
+    // results that become subnormal: 2^-1074 more error each).
+    double largest = 0;
+    for(std::size_t s = 0; s < n_; ++s)
+      for(int k = 0; k < d_; ++k)
+        largest = (std::max)(largest, std::abs(input.exact.approximate_coordinate(input.input_index[s], k)));
+    int exponent = 0;
+    std::frexp(largest, &exponent);
     approximate_.resize(n_ * std::size_t(d_));
     error_.assign(n_, 0.0);
     for(std::size_t s = 0; s < n_; ++s)
       for(int k = 0; k < d_; ++k) {
-        approximate_[s * std::size_t(d_) + std::size_t(k)] = input.exact.approximate_coordinate(input.input_index[s], k);
-        error_[s] = (std::max)(error_[s], input.exact.approximation_error(input.input_index[s], k));
+        approximate_[s * std::size_t(d_) + std::size_t(k)] =
+          std::ldexp(input.exact.approximate_coordinate(input.input_index[s], k), -exponent);
+        error_[s] = (std::max)(error_[s], std::ldexp(input.exact.approximation_error(input.input_index[s], k), -exponent) *
+                                            (1 + 4 * unit) + 4.9e-324);
       }
     largest_error_ = n_ == 0 ? 0.0 : *std::max_element(error_.begin(), error_.end());
     relative_ = (double(d_) + 4) * unit * 1.01;
