@@ -34,8 +34,9 @@
 // clean-GRAPH-fF (graph cleaning: a sample goes when another class wins among its neighbours with at
 // least the share F of them; one round, or `-stable`: repeated until a round removes nothing).
 // The k-NN graph is used with k = 5: with k = 3 and F = 1/2 its cleaning would repeat wilson-k3.
-// ncnK: the K nearest centroid neighbours (nearest_centroid_neighbors()) as the graph, K = 3 and 5,
-// cleaned until stable.
+// ncnK: the K nearest centroid neighbours (nearest_centroid_neighbors()) as the graph, cleaned until
+// stable: K = 3 with F = 0 (another class winning marks the sample whatever its share), K = 5 with
+// F = 1/2.
 //
 // Usage: evaluate_editing [--quick] [--set NAME]... [--max-folds K] [--data DIR] [--threads N] [--seed S]
 //   --quick: 2 folds, iris and two_moons only (a smoke run)
@@ -118,7 +119,8 @@ Method make_clean(const std::string& graph_name, PG::Training_graph graph, int n
                   std::size_t k = 3)
 {
   Method m;
-  m.name = "clean-" + graph_name + "-f" + std::to_string(num) + "/" + std::to_string(den) + (stable ? "-stable" : "");
+  const std::string share = num == 0 ? "0" : std::to_string(num) + "/" + std::to_string(den);
+  m.name = "clean-" + graph_name + "-f" + share + (stable ? "-stable" : "");
   m.kind = Method::clean;
   m.graph = graph;
   m.k = k;
@@ -143,8 +145,8 @@ std::vector<Method> all_methods()
   }
   for(bool stable : {false, true}) m.push_back(make_clean("rng", G::relative_neighborhood, 1, 2, stable));
   m.push_back(make_clean("knn5", G::k_nearest_neighbors, 1, 2, false, 5));
-  for(std::size_t k : {3, 5})
-    m.push_back(make_clean("ncn" + std::to_string(k), G::nearest_centroid_neighbors, 1, 2, true, k));
+  m.push_back(make_clean("ncn3", G::nearest_centroid_neighbors, 0, 1, true, 3));
+  m.push_back(make_clean("ncn5", G::nearest_centroid_neighbors, 1, 2, true, 5));
   return m;
 }
 

@@ -51,7 +51,9 @@ public:
     // The approximate coordinates are scaled by a power of two that brings the largest to [1/2, 1),
     // so that neither r nor the squared distances overflow or underflow for huge or tiny input (the
     // comparisons do not change under scaling, and a power of two scales exactly, except for
-    // results that become subnormal: 2^-1074 more error each).
+    // results that become subnormal: 2^-1074 more error each). Such absolute terms are bounded by
+    // the smallest normal number instead: a subnormal operand costs a microcode assist on every
+    // operation it enters, and these enter every bracket.
     double largest = 0;
     for(std::size_t s = 0; s < n_; ++s)
       for(int k = 0; k < d_; ++k)
@@ -65,7 +67,7 @@ public:
         approximate_[s * std::size_t(d_) + std::size_t(k)] =
           std::ldexp(input.exact.approximate_coordinate(input.input_index[s], k), -exponent);
         error_[s] = (std::max)(error_[s], std::ldexp(input.exact.approximation_error(input.input_index[s], k), -exponent) *
-                                            (1 + 4 * unit) + 4.9e-324);
+                                            (1 + 4 * unit) + smallest_normal);
       }
     largest_error_ = n_ == 0 ? 0.0 : *std::max_element(error_.begin(), error_.end());
     relative_ = (double(d_) + 4) * unit * 1.01;
@@ -86,13 +88,14 @@ public:
     for(std::size_t m = 1; m <= k; ++m) {
       // r = m p - S in double; each of its coordinates is within `e` of the exact one: m - 1
       // additions for S and two more operations, each off by u times a bound on its magnitude, plus
-      // an absolute 2^-1074 each for subnormal results, plus the coordinate errors of the sites.
+      // an absolute 2^-1074 each for subnormal results (bounded by `smallest_normal`), plus the
+      // coordinate errors of the sites.
       double e = 0;
       for(int j = 0; j < d_; ++j) {
         r[std::size_t(j)] = double(m) * a[j] - sum[std::size_t(j)];
         e = (std::max)(e, double(m) * std::abs(a[j]) + magnitude[std::size_t(j)]);
       }
-      e = (double(m) + 1) * unit * 1.01 * e + (double(m) + 1) * 4.9e-324 + double(m) * error_[p] + chosen_error;
+      e = (double(m) + 1) * unit * 1.01 * e + (double(m) + 1) * smallest_normal + double(m) * error_[p] + chosen_error;
       const double shift = root_d_ * e * (1 + 4 * unit);
       candidates.clear();
       double cut = std::numeric_limits<double>::infinity(); // the smallest upper end so far
@@ -143,6 +146,7 @@ private:
   };
 
   static constexpr double unit = std::numeric_limits<double>::epsilon() / 2;
+  static constexpr double smallest_normal = (std::numeric_limits<double>::min)();
 
   const double* site(std::size_t s) const { return approximate_.data() + s * std::size_t(d_); }
 
