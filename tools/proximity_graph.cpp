@@ -176,10 +176,10 @@ inline const std::vector<Graph_info>& graph_table()
      option_k | option_symmetric | option_mutual, option_k, "--k K (an integer >= 1)", 2, any_dimension},
     {Graph_kind::ncn, "ncn",
      "k nearest centroid neighbours (needs --k K), in any dimension: the\n"
-     "nearest other point, then each time the point that brings the centroid\n"
-     "of those chosen nearest to i (equal distances: the lower index), in the\n"
-     "order chosen. Written as directed edges 'i j' like knn, or undirected\n"
-     "with --symmetric or --mutual.",
+     "nearest other point, then each time the point whose centroid with those\n"
+     "chosen is nearest to i (equal distances: the lower index), in the order\n"
+     "chosen. Written as directed edges 'i j' like knn, or undirected with\n"
+     "--symmetric or --mutual.",
      option_k | option_symmetric | option_mutual, option_k, "--k K (an integer >= 1)", 2, any_dimension},
   };
   return table;

@@ -84,7 +84,7 @@ public:
     std::vector<double> sum(std::size_t(d_), 0.0), magnitude(std::size_t(d_), 0.0), r(static_cast<std::size_t>(d_));
     std::vector<Candidate> candidates;
     const double* a = site(p);
-    double chosen_error = 0; // sum of the coordinate errors of the sites chosen (0 for double input)
+    double chosen_error = 0; // sum of the coordinate errors of the sites chosen
     for(std::size_t m = 1; m <= k; ++m) {
       // r = m p - S in double; each of its coordinates is within `e` of the exact one: m - 1
       // additions for S and two more operations, each off by u times a bound on its magnitude, plus
