@@ -1,7 +1,8 @@
 // Editing a 2D training set with the Delaunay graph, the Gabriel graph and the relative neighbourhood
-// graph, and cleaning it with the Gabriel graph: the samples each one keeps, a check that Delaunay
-// editing leaves the 1-NN decision unchanged (on a grid of queries), and an SVG picture of the sets
-// with their exact 1-NN decision boundaries (the Voronoi edges between cells of different classes).
+// graph, and cleaning it with the Gabriel graph and with the nearest centroid neighbours: the samples
+// each one keeps, a check that Delaunay editing leaves the 1-NN decision unchanged (on a grid of
+// queries), and an SVG picture of the sets with their exact 1-NN decision boundaries (the Voronoi
+// edges between cells of different classes).
 // Reads classification/two_moons_2d.csv from the data folder given as the first argument; writes
 // editing_two_moons.svg, or the file given as the second argument.
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -294,13 +295,21 @@ int main(int argc, char** argv)
   PG::Cleaning_options cleaning;
   cleaning.fraction = CGAL::Exact_rational(2) / CGAL::Exact_rational(3);
   const PG::Training_set_selection cleaned = PG::clean_training_set(set.points, set.labels, cleaning);
+  // Or with the 3 nearest centroid neighbours, which surround each sample, until nothing changes.
+  PG::Cleaning_options surrounding;
+  surrounding.graph.graph = PG::Training_graph::nearest_centroid_neighbors;
+  surrounding.graph.k = 3;
+  surrounding.max_rounds = 0;
+  const PG::Training_set_selection cleaned_ncn = PG::clean_training_set(set.points, set.labels, surrounding);
 
   std::cout << n << " samples\n"
             << "Delaunay editing keeps " << delaunay.size() << "\n"
             << "Gabriel editing keeps  " << gabriel.size() << "\n"
             << "RNG editing keeps      " << rng.size() << "\n"
             << "Gabriel cleaning, f = 2/3, removes " << cleaned.removed.size() << " (keeps " << cleaned.kept.size()
-            << ")\n";
+            << ")\n"
+            << "3-NCN cleaning until stable removes " << cleaned_ncn.removed.size() << " in " << cleaned_ncn.rounds
+            << " rounds\n";
 
   // Delaunay editing must not change the 1-NN decision anywhere: check it on a grid.
   const Box box = bounding_box(set.points, 0.06);
