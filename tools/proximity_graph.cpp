@@ -175,11 +175,11 @@ inline const std::vector<Graph_info>& graph_table()
      "those of q) or --mutual (iff both).",
      option_k | option_symmetric | option_mutual, option_k, "--k K (an integer >= 1)", 2, any_dimension},
     {Graph_kind::ncn, "ncn",
-     "k nearest centroid neighbours (needs --k K), in any dimension: the\n"
-     "nearest other point, then each time the point whose centroid with those\n"
-     "chosen is nearest to i (equal distances: the lower index), in the order\n"
-     "chosen. Written as directed edges 'i j' like knn, or undirected with\n"
-     "--symmetric or --mutual.",
+     "k nearest centroid neighbours (needs --k K), in any dimension: for\n"
+     "every point i the nearest other point, then each time the point whose\n"
+     "centroid with those chosen is nearest to i (equal distances: the lower\n"
+     "index), in the order chosen. Written as directed edges 'i j' like knn,\n"
+     "or undirected with --symmetric or --mutual.",
      option_k | option_symmetric | option_mutual, option_k, "--k K (an integer >= 1)", 2, any_dimension},
   };
   return table;
@@ -331,9 +331,9 @@ inline void print_help(std::FILE* out)
        "  --k K                   the number of neighbours of knn and ncn, an integer\n"
        "                          >= 1 (required); needs more than K distinct points\n"
        "  --symmetric             knn, ncn: the undirected graph where pq is an edge if\n"
-       "                          either point is among the K nearest of the other\n"
+       "                          either point is among the K neighbours of the other\n"
        "  --mutual                knn, ncn: the undirected graph where pq is an edge if\n"
-       "                          each point is among the K nearest of the other\n"
+       "                          each point is among the K neighbours of the other\n"
        "  --exact-input           read every coordinate exactly, as a rational number:\n"
        "                          0.1 is 1/10, and fractions such as 1/3 are allowed;\n"
        "                          computes with exact rational arithmetic (slower)\n"
@@ -347,8 +347,8 @@ inline void print_help(std::FILE* out)
        "                          .ply, .svg or .json of the -o file):\n"
        "                            edges  one edge 'i j' per line, 0-based input\n"
        "                                   indices, i < j, sorted ascending (knn\n"
-       "                                   without --symmetric or --mutual: the\n"
-       "                                   directed edges, see knn above)\n"
+       "                                   and ncn without --symmetric or --mutual:\n"
+       "                                   the directed edges, see above)\n"
        "                            json   graph, dimension, number of points,\n"
        "                                   parameters, edges, duplicate groups; for\n"
        "                                   sig and rsig also the positions of the\n"
@@ -359,7 +359,7 @@ inline void print_help(std::FILE* out)
        "                                   rsig add a vertex property radius and an\n"
        "                                   edge property virtual)\n"
        "                            svg    drawing of the points and edges (2D only;\n"
-       "                                   virtual edges dashed, knn arrows)\n"
+       "                                   virtual edges dashed, knn and ncn arrows)\n"
        "  -o, --output FILE       write to FILE instead of standard output ('-'); FILE\n"
        "                          is replaced only when the output is complete\n"
        "  -q, --quiet             no notes or progress on stderr (errors are still shown)\n"

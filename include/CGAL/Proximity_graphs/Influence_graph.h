@@ -74,10 +74,10 @@ private:
 The k nearest other sites of every input point: what `k_nearest_neighbors()` returns (and, with
 the sites in the order chosen, `nearest_centroid_neighbors()`).
 
-Row `i` (`neighbors_of(i)`) lists the k sites nearest to input point `i`, nearest first, each
-by its input index (the lowest index of its group of coincident points). Equal distances are
-ordered by index, so the lists are unique. Sites coincident with `i` are not its neighbours;
-coincident input points have equal rows.
+Row `i` (`neighbors_of(i)`) lists the k sites nearest to input point `i`, nearest first (for the
+centroid neighbours: the k sites chosen, in the order chosen), each by its input index (the lowest
+index of its group of coincident points). Equal distances are ordered by index, so the lists are
+unique. Sites coincident with `i` are not its neighbours; coincident input points have equal rows.
 */
 struct Nearest_neighbor_lists
 {

@@ -45,8 +45,9 @@ Nearest_neighbor_lists k_nearest_neighbors(const PointRange& points, std::size_t
 
 /*!
 \ingroup PkgProximityGraphsRef
-the undirected k-nearest-neighbour graph of `lists`: `pq` is an edge iff `q` is among the k nearest
-sites of `p` or (`Knn_graph_kind::symmetric`) / and (`Knn_graph_kind::mutual`) `p` among those of `q`.
+the undirected k-nearest-neighbour graph of `lists`: `pq` is an edge iff `q` is in the row of `p`
+or (`Knn_graph_kind::symmetric`) / and (`Knn_graph_kind::mutual`) `p` in the row of `q` (the k
+nearest sites, or the k centroid neighbours of `nearest_centroid_neighbors()`).
 Edges sorted ascending, `first < second`.
 */
 inline Edge_list k_nearest_neighbor_graph(const Nearest_neighbor_lists& lists, Knn_graph_kind kind)

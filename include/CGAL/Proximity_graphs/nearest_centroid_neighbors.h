@@ -31,7 +31,7 @@ and reproducible. The first neighbour equals that of `k_nearest_neighbors()`.
 Algorithm: each step is a nearest-site query from the point m p - S (S the sum of the m - 1 sites
 chosen), answered by a kd-tree in up to 8 dimensions and by a scan of all sites above, with
 distances bracketed in double and compared exactly only where the brackets overlap. The scan costs
-O(k n^2 d); the kd-tree about O(k n log n) on spread-out points of low dimension.
+O(k n^2 (d + k)); the kd-tree about O(k n log n) on spread-out points of low dimension.
 
 \param points the input points (`Point_2`, `Point_3` or `Point_d` of a \cgal kernel)
 \param k the number of neighbours, at least 1

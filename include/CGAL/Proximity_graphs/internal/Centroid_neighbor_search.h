@@ -37,8 +37,9 @@ namespace internal {
 // (`Exact_coordinates::compare_centroid_distance`); equal ones go to the lowest input index.
 //
 // The search from r: a kd-tree visited nearest box first, up to 8 dimensions (or when asked for),
-// and a scan of all sites above, where a kd-tree prunes nothing. O(k n^2 d) for the scan, about
-// O(k n log n) for the kd-tree on spread-out points of low dimension.
+// and a scan of all sites above, where a kd-tree prunes nothing. O(k n^2 (d + k)) for the scan
+// (each candidate is also looked up among the k chosen), about O(k n log n) for the kd-tree on
+// spread-out points of low dimension.
 template <class FT>
 class Centroid_neighbor_search
 {
@@ -152,7 +153,9 @@ private:
 
   // The distance from the exact r to site q lies in [lower, upper]: the double sum of d squares is
   // within (d + 2) u of its value, plus d 2^-1074 for squares that underflow; the square root adds
-  // u; r and q are within `shift` and sqrt(d) error(q) of the approximate points.
+  // u; r and q are within `shift` and sqrt(d) error(q) of the approximate points. The roundings of
+  // the final sums are covered by slack in the terms: `relative_` is (d + 4) u (1.01), about twice
+  // what the sum and the root need, and every error term carries a factor 1 + 4u.
   Candidate bracket(const double* r, double shift, std::size_t q) const
   {
     const double* y = site(q);
