@@ -426,7 +426,8 @@ void print_goal(const std::string& set, const std::vector<Method>& methods, cons
                 const Set_scores& scores)
 {
   const std::vector<Score>& at = scores.back();
-  const double plain = at[method_index(methods, "1nn")].accuracy, wilson = at[method_index(methods, "wilson-k3")].accuracy;
+  const Score& wilson_score = at[method_index(methods, "wilson-k3")];
+  const double plain = at[method_index(methods, "1nn")].accuracy, wilson = wilson_score.accuracy;
   for(bool with_lists : {false, true}) {
     std::size_t best = methods.size();
     for(std::size_t m = 0; m < methods.size(); ++m)
@@ -437,7 +438,7 @@ void print_goal(const std::string& set, const std::vector<Method>& methods, cons
     const bool holds = gain >= 0.05 - margin && at[best].accuracy >= wilson - margin;
     // The standard error of the mean per-fold difference to Wilson's editing (same folds, same flips).
     const std::vector<double>& a = at[best].fold_accuracy;
-    const std::vector<double>& w = at[method_index(methods, "wilson-k3")].fold_accuracy;
+    const std::vector<double>& w = wilson_score.fold_accuracy;
     double sum = 0, squares = 0;
     for(std::size_t f = 0; f < a.size(); ++f) sum += a[f] - w[f];
     const double mean = sum / double(a.size());

@@ -10,6 +10,7 @@
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 #include <CGAL/Proximity_graphs/internal/Class_votes.h>
+#include <CGAL/Proximity_graphs/internal/Distance_bracket.h>
 #include <CGAL/Proximity_graphs/internal/Exact_coordinates.h>
 #include <CGAL/Proximity_graphs/internal/Influence_front_end.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
@@ -202,9 +203,8 @@ private:
 
   // The k samples nearest to x (except `self`). Each sample's distance t to x is bracketed by
   // [lower, upper] computed in double: with coordinates within e of the true ones (e = 0 for double
-  // input), the distance of the approximate points is within sqrt(d) e of t; the floating-point sum
-  // of d squares of non-negative terms is within (d + 2) u of its value (u = 2^-53), plus d 2^-1074 for
-  // squares that underflow, and the square root adds u. A sample whose lower bound exceeds the k-th
+  // input), the distance of the approximate points is within sqrt(d) e of t, and the rounding of
+  // that distance is bounded by `internal::Distance_bracket`. A sample whose lower bound exceeds the k-th
   // smallest upper bound cannot be among the first k, so only the others are ordered exactly.
   std::vector<std::size_t> nearest_to(const std::vector<FT>& x, std::size_t k, std::size_t self) const
   {
@@ -218,8 +218,7 @@ private:
       if(r.first != r.second) // not a double: the interval's width and the midpoint's rounding
         xe = (std::max)(xe, (r.second - r.first) + (std::max)(std::abs(r.first), std::abs(r.second)) * 2 * unit);
     }
-    const double relative = (double(d) + 4) * unit * 1.01, tiny = std::sqrt(double(d) * 4.9e-324) * 1.01;
-    const double root_d = std::sqrt(double(d)) * (1 + 4 * unit);
+    const internal::Distance_bracket bracket(d_);
     std::vector<double> lower(n), upper(n);
     for(std::size_t i = 0; i < n; ++i) {
       const double* y = approximate_.data() + i * d;
@@ -228,10 +227,10 @@ private:
         const double t = xa[j] - y[j];
         s += t * t;
       }
-      const double t = std::sqrt(s), shift = root_d * (xe + error_[i]) * (1 + 4 * unit);
+      const double t = std::sqrt(s), shift = bracket.root_d() * (xe + error_[i]) * (1 + 4 * unit);
       if(std::isfinite(t)) {
-        lower[i] = (std::max)(0.0, t * (1 - relative) - tiny - shift);
-        upper[i] = t * (1 + relative) + tiny + shift;
+        lower[i] = bracket.lower(t, shift);
+        upper[i] = bracket.upper(t, shift);
       } else { // overflow: no bound from the scan
         lower[i] = 0;
         upper[i] = std::numeric_limits<double>::infinity();

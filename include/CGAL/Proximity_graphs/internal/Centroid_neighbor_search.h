@@ -10,6 +10,7 @@
 
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/Invalid_input.h>
+#include <CGAL/Proximity_graphs/internal/Distance_bracket.h>
 #include <CGAL/Proximity_graphs/internal/Influence_front_end.h>
 #include <CGAL/Proximity_graphs/internal/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/parallel.h>
@@ -47,7 +48,7 @@ public:
   static constexpr int kd_tree_max_dimension = 8;
 
   Centroid_neighbor_search(const Input_sites<FT>& input, bool kd_tree)
-    : input_(input), d_(input.d), n_(input.size()), root_d_(std::sqrt(double(input.d)) * (1 + 4 * unit))
+    : input_(input), d_(input.d), n_(input.size()), bracket_(input.d)
   {
     // The approximate coordinates are scaled by a power of two that brings the largest to [1/2, 1),
     // so that neither r nor the squared distances overflow or underflow for huge or tiny input (the
@@ -55,24 +56,21 @@ public:
     // results that become subnormal: 2^-1074 more error each). Such absolute terms are bounded by
     // the smallest normal number instead: a subnormal operand costs a microcode assist on every
     // operation it enters, and these enter every bracket.
-    double largest = 0;
-    for(std::size_t s = 0; s < n_; ++s)
-      for(int k = 0; k < d_; ++k)
-        largest = (std::max)(largest, std::abs(input.exact.approximate_coordinate(input.input_index[s], k)));
-    int exponent = 0;
-    std::frexp(largest, &exponent);
     approximate_.resize(n_ * std::size_t(d_));
     error_.assign(n_, 0.0);
+    double largest = 0;
     for(std::size_t s = 0; s < n_; ++s)
       for(int k = 0; k < d_; ++k) {
-        approximate_[s * std::size_t(d_) + std::size_t(k)] =
-          std::ldexp(input.exact.approximate_coordinate(input.input_index[s], k), -exponent);
-        error_[s] = (std::max)(error_[s], std::ldexp(input.exact.approximation_error(input.input_index[s], k), -exponent) *
-                                            (1 + 4 * unit) + smallest_normal);
+        const double x = input.exact.approximate_coordinate(input.input_index[s], k);
+        approximate_[s * std::size_t(d_) + std::size_t(k)] = x;
+        largest = (std::max)(largest, std::abs(x));
+        error_[s] = (std::max)(error_[s], input.exact.approximation_error(input.input_index[s], k));
       }
+    int exponent = 0;
+    std::frexp(largest, &exponent);
+    for(double& x : approximate_) x = std::ldexp(x, -exponent);
+    for(double& e : error_) e = std::ldexp(e, -exponent) * (1 + 4 * unit) + smallest_normal;
     largest_error_ = n_ == 0 ? 0.0 : *std::max_element(error_.begin(), error_.end());
-    relative_ = (double(d_) + 4) * unit * 1.01;
-    tiny_ = std::sqrt(double(d_) * 4.9e-324) * 1.01;
     if(kd_tree)
       tree_ = Point_kd_tree::of_points(d_, n_, [&](std::size_t s, int k) { return approximate_[s * std::size_t(d_) + std::size_t(k)]; });
   }
@@ -97,7 +95,7 @@ public:
         e = (std::max)(e, double(m) * std::abs(a[j]) + magnitude[std::size_t(j)]);
       }
       e = (double(m) + 1) * unit * 1.01 * e + (double(m) + 1) * smallest_normal + double(m) * error_[p] + chosen_error;
-      const double shift = root_d_ * e * (1 + 4 * unit);
+      const double shift = bracket_.root_d() * e * (1 + 4 * unit);
       candidates.clear();
       double cut = std::numeric_limits<double>::infinity(); // the smallest upper end so far
       const auto offer = [&](std::size_t q) {
@@ -146,16 +144,13 @@ private:
     double lower, upper; // bounds on the exact distance from r
   };
 
-  static constexpr double unit = std::numeric_limits<double>::epsilon() / 2;
+  static constexpr double unit = Distance_bracket::unit;
   static constexpr double smallest_normal = (std::numeric_limits<double>::min)();
 
   const double* site(std::size_t s) const { return approximate_.data() + s * std::size_t(d_); }
 
-  // The distance from the exact r to site q lies in [lower, upper]: the double sum of d squares is
-  // within (d + 2) u of its value, plus d 2^-1074 for squares that underflow; the square root adds
-  // u; r and q are within `shift` and sqrt(d) error(q) of the approximate points. The roundings of
-  // the final sums are covered by slack in the terms: `relative_` is (d + 4) u (1.01), about twice
-  // what the sum and the root need, and every error term carries a factor 1 + 4u.
+  // The distance from the exact r to site q lies in [lower, upper] (see `Distance_bracket`): r and
+  // q are within `shift` and sqrt(d) error(q) of the approximate points.
   Candidate bracket(const double* r, double shift, std::size_t q) const
   {
     const double* y = site(q);
@@ -164,9 +159,9 @@ private:
       const double t = r[j] - y[j];
       s += t * t;
     }
-    const double t = std::sqrt(s), total = shift + root_d_ * error_[q] * (1 + 4 * unit);
+    const double t = std::sqrt(s), total = shift + bracket_.root_d() * error_[q] * (1 + 4 * unit);
     if(!std::isfinite(t)) return {q, 0.0, std::numeric_limits<double>::infinity()}; // overflow: no bound
-    return {q, (std::max)(0.0, t * (1 - relative_) - tiny_ - total), t * (1 + relative_) + tiny_ + total};
+    return {q, bracket_.lower(t, total), bracket_.upper(t, total)};
   }
 
   // A lower bound on the exact distance from r to any site in the box [lo, hi] of approximate points.
@@ -179,13 +174,14 @@ private:
     }
     const double t = std::sqrt(s);
     if(!std::isfinite(t)) return 0;
-    return t * (1 - relative_) - tiny_ - shift - root_d_ * largest_error_ * (1 + 4 * unit);
+    return bracket_.lower(t, shift + bracket_.root_d() * largest_error_ * (1 + 4 * unit));
   }
 
   const Input_sites<FT>& input_;
   int d_;
   std::size_t n_;
-  double root_d_, relative_ = 0, tiny_ = 0, largest_error_ = 0;
+  Distance_bracket bracket_;
+  double largest_error_ = 0;
   std::vector<double> approximate_; // n_ * d_ doubles near the coordinates of the sites
   std::vector<double> error_;       // per site, a bound on |approximate - exact| of its coordinates
   std::unique_ptr<Point_kd_tree> tree_;
