@@ -9,7 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_POINT_SET_SURFACE_3_H
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
-#include <CGAL/Proximity_graphs/internal/Point_kd_tree.h>
+#include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>

@@ -9,7 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_PROXIMITY_GRAPH_TRAITS_3_H
 
 #include <CGAL/Proximity_graphs/function_objects.h>
-#include <CGAL/Proximity_graphs/internal/Filtered_predicate_selector.h>
+#include <CGAL/Proximity_graphs/internal/arithmetic/Filtered_predicate_selector.h>
 
 namespace CGAL {
 namespace Proximity_graphs {

@@ -8,7 +8,7 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_BETA_SKELETON_H
 #define CGAL_PROXIMITY_GRAPHS_BETA_SKELETON_H
 
-#include <CGAL/Proximity_graphs/internal/Graph_front_end.h>
+#include <CGAL/Proximity_graphs/internal/front_end/Graph_front_end.h>
 
 namespace CGAL {
 namespace Proximity_graphs {

@@ -9,7 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_BOOST_GRAPH_H
 
 #include <CGAL/Proximity_graphs/Edge_list.h>
-#include <CGAL/Proximity_graphs/internal/Point_dimension.h>
+#include <CGAL/Proximity_graphs/internal/input/Point_dimension.h>
 
 #include <CGAL/Dimension.h>
 #include <CGAL/Kernel_traits.h>

@@ -8,7 +8,7 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_DELAUNAY_TRIANGULATION_EDGES_H
 #define CGAL_PROXIMITY_GRAPHS_DELAUNAY_TRIANGULATION_EDGES_H
 
-#include <CGAL/Proximity_graphs/internal/Graph_front_end.h>
+#include <CGAL/Proximity_graphs/internal/front_end/Graph_front_end.h>
 
 namespace CGAL {
 namespace Proximity_graphs {

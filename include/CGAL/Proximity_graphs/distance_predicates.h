@@ -8,8 +8,8 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_DISTANCE_PREDICATES_H
 #define CGAL_PROXIMITY_GRAPHS_DISTANCE_PREDICATES_H
 
-#include <CGAL/Proximity_graphs/internal/Exact_coordinates.h>
-#include <CGAL/Proximity_graphs/internal/Point_dimension.h>
+#include <CGAL/Proximity_graphs/internal/arithmetic/Exact_coordinates.h>
+#include <CGAL/Proximity_graphs/internal/input/Point_dimension.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/enum.h>

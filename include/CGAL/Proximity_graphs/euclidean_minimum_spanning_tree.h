@@ -8,7 +8,7 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_EUCLIDEAN_MINIMUM_SPANNING_TREE_H
 #define CGAL_PROXIMITY_GRAPHS_EUCLIDEAN_MINIMUM_SPANNING_TREE_H
 
-#include <CGAL/Proximity_graphs/internal/Graph_front_end.h>
+#include <CGAL/Proximity_graphs/internal/front_end/Graph_front_end.h>
 
 namespace CGAL {
 namespace Proximity_graphs {

@@ -10,7 +10,7 @@
 
 #include <CGAL/Proximity_graphs/Edge_list.h>
 #include <CGAL/Proximity_graphs/Influence_graph.h>
-#include <CGAL/Proximity_graphs/internal/Influence_front_end.h>
+#include <CGAL/Proximity_graphs/internal/metric/Influence_front_end.h>
 
 namespace CGAL {
 namespace Proximity_graphs {
@@ -71,6 +71,17 @@ OutputIterator k_nearest_neighbor_graph(const PointRange& points, std::size_t k,
   internal::report_duplicate_groups(g.duplicate_groups, np);
   for(const Edge& e : g.edges) *out++ = e;
   return out;
+}
+
+/*!
+\ingroup PkgProximityGraphsRef
+the neighbour lists as directed edges `(i, j)`: for every site `i` (the lowest index of its group of
+coincident points) in ascending order, its neighbours `j` in the order of its list. The other members
+of a group have the same list and no edges of their own, as in the undirected graphs.
+*/
+inline std::vector<Edge> directed_neighbor_edges(const Nearest_neighbor_lists& lists)
+{
+  return internal::directed_site_edges(lists);
 }
 
 /*!

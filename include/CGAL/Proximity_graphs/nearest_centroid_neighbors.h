@@ -9,7 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_NEAREST_CENTROID_NEIGHBORS_H
 
 #include <CGAL/Proximity_graphs/Influence_graph.h>
-#include <CGAL/Proximity_graphs/internal/Centroid_neighbor_search.h>
+#include <CGAL/Proximity_graphs/internal/metric/Centroid_neighbor_search.h>
 
 namespace CGAL {
 namespace Proximity_graphs {

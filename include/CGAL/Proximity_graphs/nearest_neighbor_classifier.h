@@ -9,11 +9,11 @@
 #define CGAL_PROXIMITY_GRAPHS_NEAREST_NEIGHBOR_CLASSIFIER_H
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
-#include <CGAL/Proximity_graphs/internal/Class_votes.h>
-#include <CGAL/Proximity_graphs/internal/Distance_bracket.h>
-#include <CGAL/Proximity_graphs/internal/Exact_coordinates.h>
-#include <CGAL/Proximity_graphs/internal/Influence_front_end.h>
-#include <CGAL/Proximity_graphs/internal/parallel.h>
+#include <CGAL/Proximity_graphs/internal/training/Class_votes.h>
+#include <CGAL/Proximity_graphs/internal/arithmetic/Distance_bracket.h>
+#include <CGAL/Proximity_graphs/internal/arithmetic/Exact_coordinates.h>
+#include <CGAL/Proximity_graphs/internal/metric/Influence_front_end.h>
+#include <CGAL/Proximity_graphs/internal/platform/parallel.h>
 
 #include <CGAL/tags.h>
 
