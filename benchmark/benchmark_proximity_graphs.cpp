@@ -14,8 +14,8 @@
 #include <CGAL/proximity_graphs.h>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
-#include <CGAL/Proximity_graphs/internal/Graph_builder.h>
-#include <CGAL/Proximity_graphs/internal/Site_set.h>
+#include <CGAL/Proximity_graphs/internal/delaunay/Graph_builder.h>
+#include <CGAL/Proximity_graphs/internal/delaunay/Site_set.h>
 
 #include "clocks.h"
 

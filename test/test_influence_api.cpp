@@ -11,7 +11,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
 #include <CGAL/proximity_graphs.h>
-#include <CGAL/Proximity_graphs/internal/Edge_sorting.h>
+#include <CGAL/Proximity_graphs/internal/algorithms/Edge_sorting.h>
 
 #include <catch2/catch.hpp>
 

@@ -6,8 +6,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_2.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_3.h>
-#include <CGAL/Proximity_graphs/internal/Circumcenter_buckets.h>
-#include <CGAL/Proximity_graphs/internal/Exact_tests.h>
+#include <CGAL/Proximity_graphs/internal/delaunay/Circumcenter_buckets.h>
+#include <CGAL/Proximity_graphs/internal/delaunay/Exact_tests.h>
 
 #include <catch2/catch.hpp>
 
