@@ -9,6 +9,9 @@
 #define CGAL_PROXIMITY_GRAPHS_POINT_SET_SURFACE_3_H
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
+#include <CGAL/Proximity_graphs/internal/algorithms/Hop_weighted_dijkstra.h>
+#include <CGAL/Proximity_graphs/internal/input/Duplicate_groups.h>
+#include <CGAL/Proximity_graphs/internal/input/Point_range.h>
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
@@ -368,11 +371,9 @@ private:
   template <class PointRange, class NP>
   void initialize(const PointRange& points, const Influence_graph* given, const NP& np)
   {
-    typedef typename std::iterator_traits<typename PointRange::const_iterator>::value_type Value_type;
-    typedef typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::point_t, NP,
-                                                               CGAL::Identity_property_map<Value_type>>::type Point_map;
-    const Point_map point_map =
-      parameters::choose_parameter<Point_map>(parameters::get_parameter(np, CGAL::internal_np::point_map));
+    typedef internal::Point_range<PointRange, NP> Range;
+    typedef typename Range::Value_type Value_type;
+    const auto point_map = Range::point_map(np);
     if(!(options_.eta > 0) || !std::isfinite(options_.eta)) throw Invalid_input("eta must be a positive number");
     if(!(options_.bandwidth >= 0) || !std::isfinite(options_.bandwidth))
       throw Invalid_input("the bandwidth must be 0 (automatic) or a positive number");
@@ -382,8 +383,7 @@ private:
       cloud.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
       for(int k = 0; k < 3; ++k) {
         coordinates_.push_back(cloud.back()[k]);
-        if(!std::isfinite(coordinates_.back()))
-          throw Invalid_input("point " + std::to_string(size() - 1) + " has a coordinate that is not a finite number");
+        if(!internal::is_finite_coordinate(coordinates_.back())) throw internal::not_finite_error(size() - 1);
       }
     }
     const std::size_t n = size();
@@ -394,12 +394,8 @@ private:
     const Influence_graph built = given != nullptr ? Influence_graph{} : make_r_sphere_of_influence_graph(cloud, options_.r);
     const Influence_graph& g = given != nullptr ? *given : built;
     // Coincident points: every member of a group is reached through its representative.
-    representative_.resize(n);
-    for(std::size_t i = 0; i < n; ++i) representative_[i] = i;
-    for(const auto& group : g.duplicate_groups)
-      for(std::size_t i : group) representative_[i] = group.front();
-    members_.assign(n, {});
-    for(std::size_t i = 0; i < n; ++i) members_[representative_[i]].push_back(std::uint32_t(i));
+    representative_ = internal::representatives(n, g.duplicate_groups);
+    members_ = internal::site_members(n, g.duplicate_groups);
     // Adjacency (real edges, both ways) with lengths, and the longest edge at each point.
     start_.assign(n + 1, 0);
     for(const Edge& e : g.real_edges()) {
@@ -606,37 +602,42 @@ private:
   template <class Add>
   void geodesic_neighbors(const Location& loc, double support, const Add& add) const
   {
-    struct Reach { double length; std::size_t hops; };
-    const auto search = [&](std::size_t source, double offset, std::vector<std::pair<std::uint32_t, Reach>>& out) {
-      typedef std::pair<double, std::uint32_t> Item;
-      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-      std::vector<std::pair<std::uint32_t, Reach>> seen; // small: the support holds few points
-      const auto find = [&](std::uint32_t v) -> Reach* {
-        for(auto& s : seen)
-          if(s.first == v) return &s.second;
-        return nullptr;
+    typedef internal::Hop_reach Reach;
+    // The support holds few points: the seen ones in a short list, searched linearly.
+    struct Store
+    {
+      struct Seen
+      {
+        std::size_t vertex, predecessor;
+        Reach reach;
+        bool settled;
       };
-      seen.push_back({std::uint32_t(source), Reach{0, 0}});
-      heap.push({0.0, std::uint32_t(source)});
-      while(!heap.empty()) {
-        const auto [d, v] = heap.top();
-        heap.pop();
-        const Reach here = *find(v);
-        if(d > here.length) continue;
-        out.push_back({v, here});
-        for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) {
-          const double nd = d + length_[k];
-          if(nd + offset > support) continue;
-          Reach* there = find(neighbor_[k]);
-          if(there == nullptr) {
-            seen.push_back({neighbor_[k], Reach{nd, here.hops + 1}});
-            heap.push({nd, neighbor_[k]});
-          } else if(nd < there->length || (nd == there->length && here.hops + 1 < there->hops)) {
-            *there = Reach{nd, here.hops + 1};
-            heap.push({nd, neighbor_[k]});
-          }
-        }
+      std::vector<Seen> seen;
+      Seen* at(std::size_t v)
+      {
+        for(Seen& s : seen)
+          if(s.vertex == v) return &s;
+        return nullptr;
       }
+      const Reach* find(std::size_t v) { const Seen* s = at(v); return s ? &s->reach : nullptr; }
+      void set(std::size_t v, const Reach& r, std::size_t predecessor)
+      {
+        if(Seen* s = at(v)) *s = Seen{v, predecessor, r, s->settled};
+        else seen.push_back(Seen{v, predecessor, r, false});
+      }
+      std::size_t predecessor(std::size_t v) { return at(v)->predecessor; }
+      bool settled(std::size_t v) { const Seen* s = at(v); return s != nullptr && s->settled; }
+      void settle(std::size_t v) { at(v)->settled = true; }
+    };
+    const auto search = [&](std::size_t source, double offset, std::vector<std::pair<std::uint32_t, Reach>>& out) {
+      Store store;
+      internal::hop_weighted_dijkstra(
+        source, store,
+        [&](std::size_t v, const auto& f) {
+          for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) f(std::size_t(neighbor_[k]), length_[k]);
+        },
+        [&](double length) { return !(length + offset > support); },
+        [&](std::size_t v, const Reach& r) { out.push_back({std::uint32_t(v), r}); });
     };
     std::vector<std::pair<std::uint32_t, Reach>> from_first, from_second;
     search(loc.first, loc.to_first, from_first);
@@ -663,7 +664,7 @@ private:
       const double da = a ? hop_weighted(*a) + loc.to_first : inf, db = b ? hop_weighted(*b) + loc.to_second : inf;
       d = (a && b) ? (1 - loc.along) * da + loc.along * db : (a ? da : db);
       if(d <= support)
-        for(std::uint32_t member : members_[v]) add(member, d);
+        for(std::size_t member : members_[v]) add(member, d);
     }
   }
 
@@ -671,7 +672,7 @@ private:
   Surface_weight weight_;
   std::vector<double> coordinates_;              // 3 per point
   std::vector<std::size_t> representative_;      // the lowest index of each point's group of coincident points
-  std::vector<std::vector<std::uint32_t>> members_; // of each representative
+  std::vector<std::vector<std::size_t>> members_; // of each representative
   std::vector<std::size_t> start_;               // adjacency (CSR) of the r-SIG's real edges
   std::vector<std::uint32_t> neighbor_;
   std::vector<double> length_;

@@ -9,6 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_TRAINING_SET_SELECTION_H
 
 #include <CGAL/Proximity_graphs/Neighborhood.h>
+#include <CGAL/Proximity_graphs/graph_kinds.h>
 
 #include <CGAL/Exact_rational.h>
 
@@ -20,17 +21,13 @@ namespace Proximity_graphs {
 
 /*!
 \ingroup PkgProximityGraphsRef
-The proximity graph that defines the neighbours of a training sample for editing and cleaning.
+The proximity graph that defines the neighbours of a training sample for editing and cleaning: a
+`Graph_kind` whose `Graph_kind_info::cleaning` is set (`delaunay`, `gabriel`,
+`relative_neighborhood`, `sphere_of_influence`, `k_nearest_neighbors`, `nearest_centroid_neighbors`).
+With `Graph_kind::delaunay` editing keeps the 1-NN decision unchanged; the k-NN and centroid
+neighbours are directed.
 */
-enum class Training_graph
-{
-  delaunay,                  ///< the Delaunay graph (empty-sphere definition); its editing keeps the 1-NN decision unchanged
-  gabriel,                   ///< the Gabriel graph
-  relative_neighborhood,     ///< the relative neighbourhood graph
-  sphere_of_influence,       ///< the r-sphere-of-influence graph (closed test)
-  k_nearest_neighbors,       ///< the k nearest other sites of each sample (directed)
-  nearest_centroid_neighbors ///< the k nearest centroid neighbours of each sample (directed, see `nearest_centroid_neighbors()`)
-};
+typedef Graph_kind Training_graph;
 
 /*!
 \ingroup PkgProximityGraphsRef
@@ -43,7 +40,8 @@ struct Training_graph_options
 {
   /// the graph
   Training_graph graph = Training_graph::gabriel;
-  /// the neighbourhood policy of the Gabriel graph and the relative neighbourhood graph
+  /// the neighbourhood policy of the Gabriel graph and the relative neighbourhood graph; an explicit
+  /// `neighborhood` named parameter takes precedence
   Neighborhood neighborhood = Neighborhood::open;
   /// r of the r-sphere-of-influence graph, at least 1
   std::size_t r = 1;

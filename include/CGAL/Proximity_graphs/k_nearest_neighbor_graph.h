@@ -10,7 +10,7 @@
 
 #include <CGAL/Proximity_graphs/Edge_list.h>
 #include <CGAL/Proximity_graphs/Influence_graph.h>
-#include <CGAL/Proximity_graphs/internal/metric/Influence_front_end.h>
+#include <CGAL/Proximity_graphs/internal/metric/Influence_graphs.h>
 
 namespace CGAL {
 namespace Proximity_graphs {

@@ -12,7 +12,8 @@
 #include <CGAL/Proximity_graphs/internal/training/Class_votes.h>
 #include <CGAL/Proximity_graphs/internal/arithmetic/Distance_bracket.h>
 #include <CGAL/Proximity_graphs/internal/arithmetic/Exact_coordinates.h>
-#include <CGAL/Proximity_graphs/internal/metric/Influence_front_end.h>
+#include <CGAL/Proximity_graphs/internal/input/Input_sites.h>
+#include <CGAL/Proximity_graphs/internal/input/Point_dimension.h>
 #include <CGAL/Proximity_graphs/internal/platform/parallel.h>
 
 #include <CGAL/tags.h>
@@ -72,15 +73,7 @@ public:
   Nearest_neighbor_classifier(const PointRange& points, const LabelRange& labels)
   {
     std::vector<FT> coordinates;
-    for(const Point& p : points) {
-      const int d = internal::point_dimension<Kernel>(p);
-      if(size_ == 0) d_ = d;
-      else if(d != d_)
-        throw Invalid_input("sample " + std::to_string(size_) + " has " + std::to_string(d) + " coordinates, sample 0 has " +
-                              std::to_string(d_), size_);
-      append_coordinates(p, coordinates, size_);
-      ++size_;
-    }
+    size_ = internal::read_coordinates<Kernel>(points, CGAL::Identity_property_map<Point>(), coordinates, d_);
     std::vector<Label> sample_labels(labels.begin(), labels.end());
     if(size_ == 0) throw Invalid_input("the training set is empty");
     if(sample_labels.size() != size_)
@@ -178,8 +171,7 @@ private:
   {
     for(int k = 0; k < d_; ++k) {
       coordinates.push_back(FT(p[k]));
-      if(!std::isfinite(CGAL::to_double(coordinates.back())))
-        throw Invalid_input("point " + std::to_string(index) + " has a coordinate that is not a finite number", index);
+      if(!internal::is_finite_coordinate(coordinates.back())) throw internal::not_finite_error(index);
     }
   }
 

@@ -10,14 +10,12 @@
 
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/boost_graph.h>
+#include <CGAL/Proximity_graphs/internal/algorithms/Hop_weighted_dijkstra.h>
 
 #include <boost/graph/adjacency_list.hpp>
 
 #include <cstddef>
-#include <functional>
 #include <limits>
-#include <queue>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -100,34 +98,34 @@ inline Hop_weighted_paths hop_weighted_shortest_paths(const Weighted_boost_graph
   for(std::size_t v = 0; v < n; ++v) paths.predecessor[v] = v;
   if(source >= n) return paths;
 
-  typedef std::tuple<double, std::size_t, std::size_t> Entry; // length, hops, vertex
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::vector<char> done(n, 0);
-  paths.length[source] = 0;
-  paths.hops[source] = 0;
-  queue.emplace(0.0, 0, source);
-  const auto weight = boost::get(boost::edge_weight, graph);
-  while(!queue.empty()) {
-    const auto [length, hops, v] = queue.top();
-    queue.pop();
-    if(done[v]) continue;
-    done[v] = 1;
-    for(auto [e, end] = boost::out_edges(v, graph); e != end; ++e) {
-      const std::size_t w = boost::target(*e, graph);
-      if(done[w]) continue;
-      const double l = length + boost::get(weight, *e);
-      if(l > max_length) continue;
-      const bool better = l < paths.length[w] ||
-                          (l == paths.length[w] && (hops + 1 < paths.hops[w] ||
-                                                    (hops + 1 == paths.hops[w] && v < paths.predecessor[w])));
-      if(better) {
-        paths.length[w] = l;
-        paths.hops[w] = hops + 1;
-        paths.predecessor[w] = v;
-        queue.emplace(l, hops + 1, w);
-      }
+  // Every vertex in dense arrays; unreached ones have `unreachable` hops.
+  struct Store
+  {
+    Hop_weighted_paths& p;
+    std::vector<char> done;
+    std::vector<internal::Hop_reach> reach;
+    const internal::Hop_reach* find(std::size_t v) const
+    {
+      return p.hops[v] == Hop_weighted_paths::unreachable ? nullptr : &reach[v];
     }
-  }
+    void set(std::size_t v, const internal::Hop_reach& r, std::size_t predecessor)
+    {
+      reach[v] = r;
+      p.length[v] = r.length;
+      p.hops[v] = r.hops;
+      p.predecessor[v] = predecessor;
+    }
+    std::size_t predecessor(std::size_t v) const { return p.predecessor[v]; }
+    bool settled(std::size_t v) const { return done[v] != 0; }
+    void settle(std::size_t v) { done[v] = 1; }
+  } store{paths, std::vector<char>(n, 0), std::vector<internal::Hop_reach>(n)};
+  const auto weight = boost::get(boost::edge_weight, graph);
+  internal::hop_weighted_dijkstra(
+    source, store,
+    [&](std::size_t v, const auto& f) {
+      for(auto [e, end] = boost::out_edges(v, graph); e != end; ++e) f(std::size_t(boost::target(*e, graph)), boost::get(weight, *e));
+    },
+    [&](double length) { return !(length > max_length); }, [](std::size_t, const internal::Hop_reach&) {});
   return paths;
 }
 

@@ -9,7 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_SPHERE_OF_INFLUENCE_GRAPH_H
 
 #include <CGAL/Proximity_graphs/Influence_graph.h>
-#include <CGAL/Proximity_graphs/internal/metric/Influence_front_end.h>
+#include <CGAL/Proximity_graphs/internal/metric/Influence_graphs.h>
 
 namespace CGAL {
 namespace Proximity_graphs {

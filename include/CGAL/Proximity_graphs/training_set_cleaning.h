@@ -9,7 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_TRAINING_SET_CLEANING_H
 
 #include <CGAL/Proximity_graphs/Training_set_selection.h>
-#include <CGAL/Proximity_graphs/internal/training/Training_graph.h>
+#include <CGAL/Proximity_graphs/internal/training/Training_classes.h>
 #include <CGAL/Proximity_graphs/training_neighborhoods.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 

@@ -9,7 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_UNIT_DISK_GRAPH_H
 
 #include <CGAL/Proximity_graphs/Edge_list.h>
-#include <CGAL/Proximity_graphs/internal/metric/Influence_front_end.h>
+#include <CGAL/Proximity_graphs/internal/metric/Influence_graphs.h>
 
 namespace CGAL {
 namespace Proximity_graphs {

@@ -15,7 +15,7 @@
 #include <CGAL/Proximity_graphs/parameters.h>
 #include <CGAL/Proximity_graphs/internal/delaunay/Delaunay_graph_d.h>
 #include <CGAL/Proximity_graphs/internal/delaunay/Graph_builder.h>
-#include <CGAL/Proximity_graphs/internal/metric/Influence_front_end.h>
+#include <CGAL/Proximity_graphs/internal/metric/Search_structure_choice.h>
 #include <CGAL/Proximity_graphs/internal/metric/Lune_graphs_d.h>
 #include <CGAL/Proximity_graphs/internal/input/Point_dimension.h>
 #include <CGAL/Proximity_graphs/internal/input/Point_range.h>

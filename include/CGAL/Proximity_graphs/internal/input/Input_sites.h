@@ -118,7 +118,7 @@ Huge_page_vector<std::uint32_t> coincident_groups(const Exact_coordinates<FT>& c
 // Reads the coordinates of every point of `range` through `point_map` into `coordinates`, point
 // after point, and their dimension into `d`; checks the number of points, that every point has
 // the dimension of the first and that every coordinate is finite. Returns the number of points.
-template <class Helper, class PointRange, class PointMap, class Vector>
+template <class Kernel, class PointRange, class PointMap, class Vector>
 std::size_t read_coordinates(const PointRange& range, const PointMap& point_map, Vector& coordinates, int& d)
 {
   typedef typename Vector::value_type FT;
@@ -127,7 +127,7 @@ std::size_t read_coordinates(const PointRange& range, const PointMap& point_map,
   std::size_t i = 0;
   for(const auto& value : range) {
     const auto& p = get(point_map, value);
-    const int dp = Helper::dimension(p);
+    const int dp = point_dimension<Kernel>(p);
     if(i == 0) {
       d = dp;
       coordinates.reserve(count * std::size_t(d));
@@ -151,7 +151,7 @@ Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(c
   typedef typename Helper::FT FT;
   Input_sites<FT> s;
   Huge_page_vector<FT> coordinates;
-  s.number_of_points = read_coordinates<Helper>(range, Helper::point_map(np), coordinates, s.d);
+  s.number_of_points = read_coordinates<typename Helper::Kernel>(range, Helper::point_map(np), coordinates, s.d);
   s.exact = Exact_coordinates<FT>(s.d, std::move(coordinates));
   const Huge_page_vector<std::uint32_t> group = coincident_groups(s.exact);
 

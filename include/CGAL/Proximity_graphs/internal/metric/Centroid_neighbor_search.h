@@ -11,7 +11,7 @@
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 #include <CGAL/Proximity_graphs/internal/arithmetic/Distance_bracket.h>
-#include <CGAL/Proximity_graphs/internal/metric/Influence_front_end.h>
+#include <CGAL/Proximity_graphs/internal/metric/Search_structure_choice.h>
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/platform/parallel.h>
 
