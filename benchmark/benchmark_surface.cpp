@@ -22,9 +22,10 @@
 // Everything is drawn from fixed seeds, and the queries do not depend on n except through s.
 // ratio_to_first is ns_per_eval over that of the smallest n of the same distance (cpu_ratio_to_first
 // the same in CPU time, less sensitive to other load on the machine), log3_ratio the
-// ratio (log n / log n_first)^3 the O(log^3 n) bound of the text allows. rms_error_over_spacing and
-// max_error_over_spacing are the RMS and largest distance of the projected points to the exact torus,
-// in units of s (over the projections that succeeded), far the number of them further than s / 2.
+// ratio (log n / log n_first)^3 the O(log^3 n) bound allows (manual, section "Accuracy and
+// Speed"). rms_error_over_spacing and max_error_over_spacing are the RMS and largest distance of the
+// projected points to the exact torus, in units of s (over the projections that succeeded), far the
+// number of them further than s / 2.
 // checksum, the sum of the values of f, only keeps the evaluations from being optimised away.
 //
 // Usage: benchmark_surface [--max-n N] [--queries Q] [--projections P] [--distance euclidean|geodesic]...

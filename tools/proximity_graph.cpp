@@ -1170,8 +1170,7 @@ int main(int argc, char** argv)
   using namespace pg_cli;
 #ifdef __GLIBC__
   // One large computation per process: keep freed memory in the heap for the next phase instead
-  // of returning it to the system and faulting it in again (measured: 20% of the filter time on
-  // 10^6 3D points goes to page faults otherwise).
+  // of returning it to the system and faulting it in again, page by page.
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, -1);
 #endif

@@ -24,7 +24,8 @@ GREY = "#9a9a9a"
 
 
 # --------------------------------------------------------------------------------------------
-# Exact predicates (DESIGN §1), points are tuples of Fractions or ints
+# Exact predicates (manual, section "Neighbourhood Policies"), points are tuples of Fractions
+# or ints
 # --------------------------------------------------------------------------------------------
 
 def sub(a, b):
@@ -293,7 +294,8 @@ def fig_grid():
 
 
 def fig_rng_counterexample():
-    """DESIGN §3: the triangulation edge 6-7 has point 3 in its lune; 3 is adjacent to neither."""
+    """The RNG counterexample (manual, section "Algorithms"): the triangulation edge 6-7 has point 3
+    in its lune; 3 is adjacent to neither."""
     pts = [(32, 80), (5, 37), (5, 79), (7, 53), (23, 88), (30, 12), (60, 83), (61, 13)]
     dg = delaunay_graph(pts)
     assert (6, 7) in dg

@@ -152,7 +152,7 @@ inline Points<3> sphere_lattice_points(long long r)
   return pts;
 }
 
-// The RNG counterexample of DESIGN section 3 (2D, indices as listed there): the
+// The RNG counterexample (manual, section "Algorithms"; 2D, indices as listed there): the
 // triangulation edge 6-7 has point 3 strictly inside its lune, and 3 is a Delaunay
 // neighbour of neither 6 nor 7.
 inline Points<2> rng_counterexample()

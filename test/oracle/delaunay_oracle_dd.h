@@ -1,8 +1,8 @@
 // Exact brute-force Delaunay graph in any dimension, by exact linear programming.
 //
-// Written from the definition (DESIGN §1 (a)) only: pq is an edge iff some sphere through p
-// and q has no site strictly inside. With c the centre, squaring and cancelling |c|^2 makes
-// both conditions linear in c:
+// Written from the definition (manual, section "Delaunay Graph and Delaunay Triangulation
+// Edges") only: pq is an edge iff some sphere through p and q has no site strictly inside.
+// With c the centre, squaring and cancelling |c|^2 makes both conditions linear in c:
 //     2 c'.(q-p)  = |q-p|^2            (c on the bisector of pq; c' = c - p)
 //     2 c'.(v-p) <= |v-p|^2            (v not strictly inside), every other site v
 // so pq is an edge iff this system is feasible over R^D. exact_oracle.h decides it by

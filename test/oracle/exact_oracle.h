@@ -1,11 +1,12 @@
 // Exact brute-force reference implementations of the proximity graphs.
 //
-// Every function here is written from the definitions in doc/DESIGN (section 1) and
-// nothing else: no triangulation, no candidate filtering, no shared code with the
-// library or with CGAL. All arithmetic is done with GMP rationals (mpq_class), and
-// every double input is converted exactly (mpq_set_d is exact), so the answers are
-// the true answers for the given coordinates. The algorithms are deliberately naive
-// (O(n^2) pairs, O(n) witnesses each); inputs are expected to be small.
+// Every function here is written from the definitions (manual, sections "Definitions",
+// "Neighbourhood Policies" and "Duplicate Points") and nothing else: no triangulation,
+// no candidate filtering, no shared code with the library or with CGAL. All arithmetic
+// is done with GMP rationals (mpq_class), and every double input is converted exactly
+// (mpq_set_d is exact), so the answers are the true answers for the given coordinates.
+// The algorithms are deliberately naive (O(n^2) pairs, O(n) witnesses each); inputs are
+// expected to be small.
 //
 // Conventions shared by all graph functions:
 //  * exactly equal points are one site, represented by the lowest input index; only

@@ -3,8 +3,9 @@
 // symmetric and mutual graphs, the k nearest centroid neighbours, and a checker for the
 // interquartile pruning of r-SIG edges.
 //
-// Everything is computed from the definitions (doc/DESIGN, section 1) with GMP
-// rationals on the input coordinates, in any dimension: a point is a std::vector of
+// Everything is computed from the definitions (manual, section "Sphere-of-Influence,
+// Unit Disk and Nearest-Neighbour Graphs") with GMP rationals on the input
+// coordinates, in any dimension: a point is a std::vector of
 // mpq_class. Finite doubles convert exactly, so the answers are the true answers for
 // the given coordinates. There is no spatial search, no filtering and no code shared
 // with the library; the algorithms are quadratic (all pairs of sites) and meant for

@@ -1,7 +1,8 @@
 // Exact brute-force lune graphs (Gabriel, relative neighbourhood graph, lune
 // beta-skeleton) and the Euclidean minimum spanning tree in any dimension.
 //
-// Written from the definitions of doc/DESIGN (section 1), independently of the library.
+// Written from the definitions (manual, sections "Definitions" and "Neighbourhood
+// Policies"), independently of the library.
 // exact_oracle.h computes the same graphs from literal ball centres with rational
 // coordinates; that costs O(D) rational operations per (pair, witness) and is too slow
 // for thousands of inputs in 16 dimensions. This oracle reduces every ball test to the

@@ -1,7 +1,8 @@
 // Checks of the brute-force oracle itself, independent of the library: hand-worked
 // small cases, a second exact method for the Delaunay graph (CGAL's exact LP solver),
 // CGAL's Delaunay triangulations on inputs in general position, and the simplified
-// lune algebra of DESIGN section 1 against the oracle's literal ball construction.
+// lune algebra (manual, section "The β-Lune Test Without Square Roots") against the
+// oracle's literal ball construction.
 
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
@@ -125,7 +126,7 @@ Edges cgal_dt_edges(const Pts<3>& input)
   return to_representatives<3>(input, out);
 }
 
-// --- the simplified lune algebra of DESIGN section 1 -----------------------------
+// --- the simplified lune algebra (manual, section "The β-Lune Test Without Square Roots") ---
 
 template <std::size_t D>
 Edges beta_by_algebra(const Pts<D>& input, const Q& beta, bool closed)
@@ -217,7 +218,7 @@ TEST_CASE("oracle: collinear points", "[oracle]")
   CHECK(pg_oracle::gabriel(line3, true) == consecutive);
 }
 
-TEST_CASE("oracle: RNG counterexample of DESIGN section 3", "[oracle]")
+TEST_CASE("oracle: RNG counterexample (manual, section \"Algorithms\")", "[oracle]")
 {
   const Pts<2> p = pg_gen::rng_counterexample();
   const Edges dg = pg_oracle::delaunay_graph(p);

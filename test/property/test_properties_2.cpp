@@ -43,7 +43,7 @@ TEST_CASE("2D: exact rational input with Epeck", "[property][2d][exact]")
   std::cout << "2D exact-input sweep: " << n << " inputs" << std::endl;
 }
 
-TEST_CASE("2D: RNG counterexample of DESIGN section 3", "[property][2d][named]")
+TEST_CASE("2D: RNG counterexample (manual, section \"Algorithms\")", "[property][2d][named]")
 {
   const auto p = pg_gen::rng_counterexample();
   CHECK(pt::check_named<2>("rng-counterexample", p));

@@ -50,7 +50,7 @@ TEST_CASE("3D: exact rational input with Epeck", "[property][3d][exact]")
   std::cout << "3D exact-input sweep: " << n << " inputs" << std::endl;
 }
 
-TEST_CASE("3D: RNG counterexample of DESIGN section 3 in a plane", "[property][3d][named]")
+TEST_CASE("3D: RNG counterexample (manual, section \"Algorithms\") in a plane", "[property][3d][named]")
 {
   const auto p = flat(pg_gen::rng_counterexample());
   CHECK(pt::check_named<3>("rng-counterexample-flat", p));

@@ -1884,10 +1884,10 @@ TEST_CASE("16D: the oracle against exact_oracle.h", "[16d][oracle]") { oracle_se
 // points of one hypersphere, co-spherical points of a 2- or 3-flat, points of 1-, 2-, 3- and
 // D/2-dimensional affine subspaces, duplicated rows, 1-ulp perturbations, 2^+-300 scales.
 // On every input also: triangulation edges <= Delaunay graph, GG(open) <= Delaunay graph,
-// GG(closed) <= triangulation edges (DESIGN §2), the duplicate groups, and on shares of the
-// inputs Dynamic_dimension_tag, Epeck_d, Parallel_tag and the output-iterator forms. Exact
-// rational input (points of a hypersphere, thirds, rational subspaces) goes through
-// Epeck_d. Tags: [4d], [5d], [6d] with [delaunay].
+// GG(closed) <= triangulation edges (manual, section "Subgraphs of Every Triangulation"), the
+// duplicate groups, and on shares of the inputs Dynamic_dimension_tag, Epeck_d, Parallel_tag
+// and the output-iterator forms. Exact rational input (points of a hypersphere, thirds,
+// rational subspaces) goes through Epeck_d. Tags: [4d], [5d], [6d] with [delaunay].
 
 namespace {
 

@@ -20,7 +20,7 @@ namespace Proximity_graphs {
 /*!
 \ingroup PkgProximityGraphsRef
 
-An r-sphere-of-influence graph as a value: what  returns.
+An r-sphere-of-influence graph as a value: what `make_r_sphere_of_influence_graph()` returns.
 
 Vertex `i` is the point at position `i` of the input range. `edges` holds every edge of the
 r-SIG, sorted ascending with `first < second`; `is_virtual[e]` tells whether `edges[e]` was

@@ -46,8 +46,8 @@ std::size_t number_of_local_edges(const Local& local)
 // consecutive smaller endpoints; in each block a counting sort on the smaller endpoint through a
 // buffer that stays in the L2 cache; in each run of one smaller endpoint (a few edges) an insertion
 // sort on the larger one. All linear apart from the rare long runs. A one-pass bucket sort over all
-// n endpoints writes each edge to a random place of a second array of all edges: no faster, and
-// that array is fresh memory, which costs page faults.
+// n endpoints would write each edge to a random place of a second array of all edges, fresh
+// memory that costs page faults.
 template <class ConcurrencyTag>
 void sort_input_edges_in_place(std::vector<Edge>& edges, std::size_t n)
 {

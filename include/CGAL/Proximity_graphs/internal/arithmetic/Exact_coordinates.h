@@ -214,7 +214,8 @@ public:
   }
 
   // v against the lune of the beta-skeleton of p and q (beta >= 1): inside the ball on p's side iff
-  // beta (v-p).(q-p) > |pv|^2, and on q's side iff beta (v-q).(p-q) > |qv|^2 (DESIGN §1).
+  // beta (v-p).(q-p) > |pv|^2, and on q's side iff beta (v-q).(p-q) > |qv|^2 (manual, section
+  // "The β-Lune Test Without Square Roots").
   Bounded_side lune_side(std::size_t p, std::size_t q, std::size_t v, const FT& beta) const
   {
     const Sign a = sign_of([&](const auto& cv) { return cv(beta) * dot(cv, v, p, q, p) - dot(cv, v, p, v, p); });

@@ -219,7 +219,7 @@ private:
       }
     std::vector<Cell> refused; // cells the buckets refused: tested against their neighbours
     // The circumcentres are computed in batches, apart from the pointer chasing, which then
-    // overlaps its memory waits better (1.5x faster measured).
+    // overlaps its memory waits better.
     constexpr int batch = 128;
     std::array<double, D> batch_points[batch][D + 1];
     Cell batch_cells[batch];

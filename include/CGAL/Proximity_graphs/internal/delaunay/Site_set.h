@@ -55,8 +55,8 @@ bool has_finite_coordinates(const Point& p)
 // randomized insertion order (rounds of random subsets, each swept along the curve, the small
 // rounds first), built from the one curve: a random subsequence of a Hilbert order is an order of
 // that subset along the same curve, so the rounds need not be sorted again as CGAL::spatial_sort
-// does (measured as fast to insert, and one sort of n points less). Returns positions on the
-// curve; fixed seed, so the result is deterministic.
+// does (each round keeps the locality of a curve order, and one sort of n points is saved).
+// Returns positions on the curve; fixed seed, so the result is deterministic.
 template <class Tools>
 std::vector<Local_id> biased_randomized_order(std::size_t n)
 {

@@ -43,9 +43,10 @@ namespace internal {
 // each site p, the other sites are visited nearest first (with a kd-tree, or by buckets of
 // distance where the tree would visit most sites anyway); each site found becomes
 // an eliminator, and every later site, or kd-tree box, lying in some H(p,q) is discarded without
-// further test (the heuristic of the reference text's Algorithm 7.2, made exact: a point or a box
-// is discarded only when the approximate test is beyond its error bound, else the exact
-// predicate decides for points and boxes are kept). The sites that survive are candidates; each
+// further test (the half-space elimination heuristic, made exact; manual, section "Gabriel Graph,
+// β-Skeletons and EMST in Higher Dimensions"): a point or a box is discarded only when the
+// approximate test is beyond its error bound, else the exact predicate decides for points and
+// boxes are kept. The sites that survive are candidates; each
 // candidate pr with p before r is confirmed against every site that can lie in its diametral ball
 // (stopping at the first inside): those are nearer to p than r, so when no kd-tree box that near
 // was skipped they are all among the sites visited, else the ball is searched with the kd-tree.
@@ -54,8 +55,9 @@ namespace internal {
 // known from its own computation (gabriel_of() has the details).
 //
 // beta > 1 (RNG: beta = 2): the skeleton is a subgraph of the closed Gabriel graph on any input
-// (DESIGN §2), so its candidates are those edges, each confirmed by an exact search of its lune,
-// which lies in the ball centred at the midpoint of radius |pq| sqrt(2 beta - 1) / 2.
+// (manual, section "Inclusions Between the Graphs"), so its candidates are those edges, each
+// confirmed by an exact search of its lune, which lies in the ball centred at the midpoint of
+// radius |pq| sqrt(2 beta - 1) / 2.
 //
 // EMST: a subgraph of the open RNG; Kruskal's algorithm on its edges, lengths compared exactly,
 // ties broken by the index pair.

@@ -246,9 +246,9 @@ private:
   std::uint32_t screen(std::size_t first, std::size_t count, const Screen_input& in, std::uint32_t& open) const
   {
 #if CGAL_PROXIMITY_GRAPHS_X86_DISPATCH
-    // AVX2 and FMA where the processor has them, whatever the compiler's target: two to three
-    // times faster than the baseline SSE2 of x86-64. Fused multiply-adds round less, which the
-    // bound covers.
+    // AVX2 and FMA where the processor has them, whatever the compiler's target: a block of eight
+    // float lanes takes one instruction instead of the two of the baseline SSE2 of x86-64. Fused
+    // multiply-adds round less, which the bound covers.
     static const bool fast = [] {
       __builtin_cpu_init();
       return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");

@@ -26,12 +26,12 @@ namespace Proximity_graphs {
 namespace internal {
 
 // The first write to a fresh 4 KiB page costs a page fault; for the large arrays of a graph with
-// millions of edges these faults can cost more than computing the edges (on virtual machines about
-// 11 us each, 3 ms per MiB, measured). Where the kernel backs memory with transparent huge pages
-// only on request (the default `madvise` mode of many distributions), asking for them turns 512
-// faults into one, but only for the 2 MiB pages that lie wholly inside one mapping and that nothing
-// has been written to yet. The advice is only a hint: without it, or on other systems, nothing
-// changes but the speed.
+// millions of edges these faults can cost more than computing the edges, notably on virtual
+// machines (manual, section "Search Structures and Algorithms"). Where the kernel backs memory
+// with transparent huge pages only on request (the default `madvise` mode of many distributions),
+// asking for them turns 512 faults into one, but only for the 2 MiB pages that lie wholly inside
+// one mapping and that nothing has been written to yet. The advice is only a hint: without it, or
+// on other systems, nothing changes but the speed.
 constexpr std::size_t huge_page_bytes = std::size_t(2) << 20;
 // Smaller blocks keep 4 KiB pages: 32 faults or fewer, cheaper than zeroing a whole huge page.
 constexpr std::size_t huge_page_threshold_bytes = huge_page_bytes / 16;
