@@ -14,8 +14,7 @@
 #include <CGAL/proximity_graphs.h>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
-#include <CGAL/Proximity_graphs/internal/delaunay/Graph_builder.h>
-#include <CGAL/Proximity_graphs/internal/delaunay/Site_set.h>
+#include <CGAL/Proximity_graphs/delaunay_graph_builder.h>
 
 #include "clocks.h"
 
@@ -118,11 +117,8 @@ void run_package_triangulation(const Dataset& d)
   std::size_t sites = 0, cgal_edges = 0;
   auto add = [](Timing& sum, const Timing& t) { sum.wall += t.wall; sum.cpu += t.cpu; };
   auto package_build_time = [&]() {
-    const GT gt;
     const Timing t0 = start_timer();
-    typename PG::internal::Dimension_tools<GT, D>::Triangulation dt(gt);
-    sites = PG::internal::make_triangulated_site_set<GT, D>(pts, CGAL::Identity_property_map<Point>(), gt,
-                                                            PG::Duplicates_policy::merge, dt).size();
+    sites = PG::Delaunay_graph_builder<GT, D>(pts).number_of_sites();
     return since(t0);
   };
   add(cgal, cgal_build_time<D>(pts, &cgal_edges));
@@ -145,27 +141,21 @@ void run_graph(const Dataset& d, const std::string& graph)
     report(d, "cgal_build", build, build, cgal_edges);
     return;
   }
-  const GT gt;
   Timing t0 = start_timer();
-  typename PG::internal::Dimension_tools<GT, D>::Triangulation dt(gt);
-  const auto sites = PG::internal::make_triangulated_site_set<GT, D>(
-    pts, CGAL::Identity_property_map<Point>(), gt, PG::Duplicates_policy::merge, dt);
+  const PG::Delaunay_graph_builder<GT, D, Tag> builder(pts);
   const Timing t_tri = since(t0);
-  std::vector<PG::internal::Local_id> ids(sites.size());
-  std::iota(ids.begin(), ids.end(), PG::internal::Local_id(0));
-  const PG::internal::Graph_builder<Tag, GT, D> builder(gt, dt, sites.points, sites.input_index, ids);
 
-  const bool parallel = PG::internal::is_parallel<Tag>();
+  const bool parallel = std::is_same<Tag, CGAL::Parallel_tag>::value;
   const std::string suffix = parallel ? "_parallel" : "";
   t0 = start_timer();
   std::vector<PG::Edge> edges;
   if(graph == "triangulation_edges") edges = builder.triangulation_edges();
   else if(graph == "delaunay_graph") edges = builder.delaunay_graph();
-  else if(graph == "gabriel") edges = builder.gabriel(PG::Neighborhood::open);
-  else if(graph == "gabriel_closed") edges = builder.gabriel(PG::Neighborhood::closed);
-  else if(graph == "rng") edges = builder.lune_graph(2.0, PG::Neighborhood::open);
-  else if(graph == "beta_1.5") edges = builder.lune_graph(1.5, PG::Neighborhood::open);
-  else if(graph == "mst") edges = builder.minimum_spanning_tree();
+  else if(graph == "gabriel") edges = builder.gabriel_graph(PG::Neighborhood::open);
+  else if(graph == "gabriel_closed") edges = builder.gabriel_graph(PG::Neighborhood::closed);
+  else if(graph == "rng") edges = builder.relative_neighborhood_graph(PG::Neighborhood::open);
+  else if(graph == "beta_1.5") edges = builder.beta_skeleton(1.5, PG::Neighborhood::open);
+  else if(graph == "mst") edges = builder.euclidean_minimum_spanning_tree();
   else if(graph == "bgl_kruskal_baseline") {
     // What CGAL's BGL example does: Kruskal over all triangulation edges with double weights
     // (inexact on ties); for comparison with the exact tree only.

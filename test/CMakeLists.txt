@@ -8,6 +8,20 @@ target_compile_definitions(test_api PRIVATE PG_TEST_DATA_DIR="${PROJECT_SOURCE_D
 add_test(NAME api COMMAND test_api)
 set_tests_properties(api PROPERTIES LABELS "unit")
 
+# The layers of the headers: every #include of the library against the table of the manual's
+# Architecture section (no tool, benchmark or example includes internal/); the self-test shows
+# that the check reports each kind of violation.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME architecture_layers
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME architecture_layers_selftest
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py --self-test)
+  set_tests_properties(architecture_layers architecture_layers_selftest PROPERTIES LABELS "architecture")
+else()
+  message(STATUS "NOTICE: python3 not found; the architecture tests are skipped")
+endif()
+
 foreach(dir property cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -23,13 +23,17 @@
 #include <CGAL/Proximity_graphs/beta_skeleton.h>
 #include <CGAL/Proximity_graphs/boost_graph.h>
 #include <CGAL/Proximity_graphs/delaunay_graph.h>
+#include <CGAL/Proximity_graphs/delaunay_graph_builder.h>
 #include <CGAL/Proximity_graphs/delaunay_triangulation_edges.h>
 #include <CGAL/Proximity_graphs/distance_predicates.h>
+#include <CGAL/Proximity_graphs/duplicate_points.h>
 #include <CGAL/Proximity_graphs/edge_pruning.h>
 #include <CGAL/Proximity_graphs/euclidean_minimum_spanning_tree.h>
 #include <CGAL/Proximity_graphs/function_objects.h>
 #include <CGAL/Proximity_graphs/gabriel_graph.h>
+#include <CGAL/Proximity_graphs/graph_kinds.h>
 #include <CGAL/Proximity_graphs/k_nearest_neighbor_graph.h>
+#include <CGAL/Proximity_graphs/make_graph.h>
 #include <CGAL/Proximity_graphs/nearest_centroid_neighbors.h>
 #include <CGAL/Proximity_graphs/nearest_neighbor_classifier.h>
 #include <CGAL/Proximity_graphs/parameters.h>

@@ -1,5 +1,7 @@
 # Tests of the proximity_graph command-line program: run_cli_tests.sh runs the program on small
 # inputs and checks exit status, messages and output. One CTest test per case.
+# compare_outputs.sh, which compares the output of two builds of the program byte for byte, is
+# not a test here: it needs a second program (see its first lines).
 
 if(NOT TARGET proximity_graph)
   message(STATUS "NOTICE: the proximity_graph program is not built; its tests are skipped")

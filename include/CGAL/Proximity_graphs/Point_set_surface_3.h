@@ -9,10 +9,9 @@
 #define CGAL_PROXIMITY_GRAPHS_POINT_SET_SURFACE_3_H
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
-#include <CGAL/Proximity_graphs/internal/algorithms/Hop_weighted_dijkstra.h>
-#include <CGAL/Proximity_graphs/internal/input/Duplicate_groups.h>
 #include <CGAL/Proximity_graphs/internal/input/Point_range.h>
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
+#include <CGAL/Proximity_graphs/internal/surface/Cloud_graph.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
@@ -32,7 +31,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <queue>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,8 +65,8 @@ struct Point_set_surface_options
   std::size_t r = 3;
   /// the scale of the automatic bandwidth, \f$ \eta \f$: a cloud point at distance \f$ \eta\, r(x) \f$ gets
   /// the weight \f$ \theta_\varepsilon \f$. With 1 the weights reach little further than the nearest
-  /// neighbours, too few for a stable plane on noisy or uneven samples (measured on a noisy sphere:
-  /// RMS error 4 times the noise, some projections fail); 3 is the default, larger values smooth more
+  /// neighbours, too few for a stable plane on noisy or uneven samples (the fit follows the noise and
+  /// some projections fail); 3 is the default, larger values smooth more
   double eta = 3;
   /// a fixed bandwidth h instead of the automatic one, if positive
   double bandwidth = 0;
@@ -195,7 +193,7 @@ public:
   }
 
   /// number of cloud points
-  std::size_t size() const { return coordinates_.size() / 3; }
+  std::size_t size() const { return graph_.size(); }
   /// the options
   const Point_set_surface_options& options() const { return options_; }
 
@@ -236,7 +234,7 @@ public:
         add(tree_->order()[position], std::sqrt(d2));
       });
     else
-      geodesic_neighbors(loc, support, add);
+      graph_.geodesic_neighbors(loc, support, add);
     if(!(total > 0)) { // nothing within the support: the nearest point alone
       add(loc.first, 0);
     }
@@ -365,7 +363,7 @@ public:
   CGAL::Bbox_3 bbox() const { return CGAL::Bbox_3(box_[0], box_[1], box_[2], box_[3], box_[4], box_[5]); }
 
   /// the sampling density \f$ r \f$ at the `i`-th cloud point: its longest r-SIG edge divided by r
-  double sampling_radius(std::size_t i) const { return longest_[i] / double(options_.r); }
+  double sampling_radius(std::size_t i) const { return graph_.longest_edge(i) / double(options_.r); }
 
 private:
   template <class PointRange, class NP>
@@ -378,54 +376,32 @@ private:
     if(!(options_.bandwidth >= 0) || !std::isfinite(options_.bandwidth))
       throw Invalid_input("the bandwidth must be 0 (automatic) or a positive number");
     std::vector<Point_3> cloud;
+    std::vector<double> coordinates;
     for(const Value_type& value : points) {
       const auto& p = get(point_map, value);
       cloud.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
       for(int k = 0; k < 3; ++k) {
-        coordinates_.push_back(cloud.back()[k]);
-        if(!internal::is_finite_coordinate(coordinates_.back())) throw internal::not_finite_error(size() - 1);
+        coordinates.push_back(cloud.back()[k]);
+        if(!internal::is_finite_coordinate(coordinates.back())) throw internal::not_finite_error(cloud.size() - 1);
       }
     }
-    const std::size_t n = size();
+    const std::size_t n = cloud.size();
     if(n == 0) throw Invalid_input("the cloud has no points");
     if(given != nullptr && given->number_of_points != n)
       throw Invalid_input("the graph was made on " + std::to_string(given->number_of_points) + " points, the cloud has " +
                           std::to_string(n));
     const Influence_graph built = given != nullptr ? Influence_graph{} : make_r_sphere_of_influence_graph(cloud, options_.r);
-    const Influence_graph& g = given != nullptr ? *given : built;
-    // Coincident points: every member of a group is reached through its representative.
-    representative_ = internal::representatives(n, g.duplicate_groups);
-    members_ = internal::site_members(n, g.duplicate_groups);
-    // Adjacency (real edges, both ways) with lengths, and the longest edge at each point.
-    start_.assign(n + 1, 0);
-    for(const Edge& e : g.real_edges()) {
-      ++start_[e.first + 1];
-      ++start_[e.second + 1];
-    }
-    for(std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
-    neighbor_.resize(start_[n]);
-    length_.resize(start_[n]);
-    std::vector<std::size_t> cursor(start_.begin(), start_.end() - 1);
-    longest_.assign(n, 0.0);
-    for(const Edge& e : g.real_edges()) {
-      const double l = std::sqrt(squared_distance(at(e.first), at(e.second)));
-      for(const auto& [a, b] : {std::make_pair(e.first, e.second), std::make_pair(e.second, e.first)}) {
-        neighbor_[cursor[a]] = std::uint32_t(b);
-        length_[cursor[a]++] = l;
-        longest_[a] = (std::max)(longest_[a], l);
-      }
-    }
-    for(std::size_t i = 0; i < n; ++i) longest_[i] = longest_[representative_[i]];
+    graph_ = internal::Cloud_graph(std::move(coordinates), given != nullptr ? *given : built);
     std::vector<internal::Point_kd_tree::Id> ids(n);
     for(std::size_t i = 0; i < n; ++i) ids[i] = internal::Point_kd_tree::Id(i);
-    tree_ = std::make_unique<internal::Point_kd_tree>(3, coordinates_, ids);
-    box_ = {{coordinates_[0], coordinates_[1], coordinates_[2], coordinates_[0], coordinates_[1], coordinates_[2]}};
+    tree_ = std::make_unique<internal::Point_kd_tree>(3, graph_.coordinates(), ids);
+    box_ = {{at(0)[0], at(0)[1], at(0)[2], at(0)[0], at(0)[1], at(0)[2]}};
     for(std::size_t i = 0; i < n; ++i)
       for(std::size_t k = 0; k < 3; ++k) {
         box_[k] = (std::min)(box_[k], at(i)[k]);
         box_[k + 3] = (std::max)(box_[k + 3], at(i)[k]);
       }
-    const double widest = *std::max_element(longest_.begin(), longest_.end()) / double(options_.r);
+    const double widest = graph_.longest_edge() / double(options_.r);
     margin_ = weight_.support(options_.bandwidth > 0 ? options_.bandwidth
                                                      : weight_.bandwidth_for_support(options_.eta * widest));
     if constexpr(!parameters::is_default_parameter<NP, CGAL::internal_np::normal_t>::value)
@@ -434,80 +410,31 @@ private:
       orient_normals();
   }
 
-  // Hoppe's propagation: Prim's algorithm on the r-SIG, one tree per
-  // connected component, rooted at its highest point with its normal turned upwards; each point's
-  // normal is flipped to agree with its parent's.
+  // The unoriented normal at every representative, then propagated along the graph.
   void orient_normals()
   {
     const std::size_t n = size();
     std::vector<double> normal(3 * n, 0.0);
     for(std::size_t i = 0; i < n; ++i) {
-      if(representative_[i] != i) continue;
-      const Evaluation e = evaluate(Point_3(at(i)[0], at(i)[1], at(i)[2]));
+      if(graph_.representative(i) != i) continue;
+      const Evaluation e = evaluate(point(i));
       normal[3 * i] = e.normal.x();
       normal[3 * i + 1] = e.normal.y();
       normal[3 * i + 2] = e.normal.z();
     }
-    std::vector<char> done(n, 0);
-    std::vector<std::size_t> by_height;
-    for(std::size_t i = 0; i < n; ++i)
-      if(representative_[i] == i) by_height.push_back(i);
-    std::sort(by_height.begin(), by_height.end(), [&](std::size_t a, std::size_t b) {
-      return at(a)[2] != at(b)[2] ? at(a)[2] > at(b)[2] : a < b;
-    });
-    typedef std::pair<double, std::pair<std::uint32_t, std::uint32_t>> Item; // cost, (vertex, parent)
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    for(std::size_t root : by_height) {
-      if(done[root]) continue;
-      if(normal[3 * root + 2] < 0)
-        for(int k = 0; k < 3; ++k) normal[3 * root + std::size_t(k)] = -normal[3 * root + std::size_t(k)];
-      heap.push({0.0, {std::uint32_t(root), std::uint32_t(root)}});
-      while(!heap.empty()) {
-        const std::pair<std::uint32_t, std::uint32_t> edge = heap.top().second;
-        heap.pop();
-        const std::size_t v = edge.first, parent = edge.second;
-        if(done[v]) continue;
-        done[v] = 1;
-        double agreement = 0;
-        for(int k = 0; k < 3; ++k) agreement += normal[3 * v + std::size_t(k)] * normal[3 * parent + std::size_t(k)];
-        if(agreement < 0)
-          for(int k = 0; k < 3; ++k) normal[3 * v + std::size_t(k)] = -normal[3 * v + std::size_t(k)];
-        for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) {
-          const std::size_t w = neighbor_[k];
-          if(done[w]) continue;
-          // 1 - |n_v . n_w| as Hoppe's, plus how much the edge runs along the two normals: an edge
-          // across a thin part (the two sides of an ear) joins nearly parallel normals too, and
-          // flipping over it would orient one side inwards; the tree goes around such parts.
-          double c = 0, across_v = 0, across_w = 0;
-          for(std::size_t j = 0; j < 3; ++j) {
-            c += normal[3 * v + j] * normal[3 * w + j];
-            const double e = (at(w)[j] - at(v)[j]) / length_[k];
-            across_v += e * normal[3 * v + j];
-            across_w += e * normal[3 * w + j];
-          }
-          heap.push({1 - std::abs(c) + std::abs(across_v) + std::abs(across_w), {std::uint32_t(w), std::uint32_t(v)}});
-        }
-      }
-    }
-    oriented_ = std::move(normal);
+    oriented_ = graph_.oriented_normals(std::move(normal));
   }
 
-  struct Location
+  struct Location : internal::Geodesic_source
   {
-    std::size_t first = 0, second = 0; // p1* and p2*
-    double along = 0;                  // |p^ - p1*| / |p2* - p1*|
-    double to_first = 0, to_second = 0; // |p^ - p1*|, |p^ - p2*|
-    double radius = 0;                 // r(x)
-    double nearest_distance = 0;       // |x - p1*|
+    double radius = 0;           // r(x)
+    double nearest_distance = 0; // |x - p1*|
   };
 
-  const double* at(std::size_t i) const { return coordinates_.data() + 3 * i; }
-  static double squared_distance(const double* a, const double* b)
-  {
-    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
-  }
+  const double* at(std::size_t i) const { return graph_.at(i); }
+  static double squared_distance(const double* a, const double* b) { return internal::Cloud_graph::squared_distance(a, b); }
 
-  // p1*, the closest point p^ on its edges, p2* and r(x) (7.8).
+  // p1*, the closest point p^ on its edges, p2* and r(x) (manual, section "What the Graph Does").
   // Bisection of the segment [a, b], with f(a) of sign opposite to f(b), down to `tolerance` times the
   // sampling density; the point found is a zero if |f| is small there (not a jump of f across zero)
   // and it is inside a detected boundary.
@@ -568,12 +495,12 @@ private:
         }
       });
     Location loc;
-    loc.first = loc.second = representative_[nearest];
+    loc.first = loc.second = graph_.representative(nearest);
     loc.nearest_distance = std::sqrt(best);
     const double* p = at(loc.first);
     double best_on_edge = std::numeric_limits<double>::infinity();
-    for(std::size_t k = start_[loc.first]; k < start_[loc.first + 1]; ++k) {
-      const double* r = at(neighbor_[k]);
+    for(std::size_t k = graph_.edges_begin(loc.first); k < graph_.edges_end(loc.first); ++k) {
+      const double* r = at(graph_.neighbor(k));
       const double e[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
       const double len2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
       double t = ((q[0] - p[0]) * e[0] + (q[1] - p[1]) * e[1] + (q[2] - p[2]) * e[2]) / len2;
@@ -582,101 +509,23 @@ private:
       const double d2 = squared_distance(q.data(), h);
       if(d2 < best_on_edge) {
         best_on_edge = d2;
-        loc.second = neighbor_[k];
+        loc.second = graph_.neighbor(k);
         loc.along = t;
-        loc.to_first = t * length_[k];
-        loc.to_second = (1 - t) * length_[k];
+        loc.to_first = t * graph_.length(k);
+        loc.to_second = (1 - t) * graph_.length(k);
       }
     }
     const double r = double(options_.r);
     loc.radius = loc.second == loc.first
-                   ? longest_[loc.first] / r
-                   : ((1 - loc.along) * longest_[loc.first] + loc.along * longest_[loc.second]) / r;
+                   ? graph_.longest_edge(loc.first) / r
+                   : ((1 - loc.along) * graph_.longest_edge(loc.first) + loc.along * graph_.longest_edge(loc.second)) / r;
     if(!(loc.radius > 0)) loc.radius = std::sqrt(best) + std::numeric_limits<double>::min(); // isolated point
     return loc;
   }
 
-  // Calls add(i, d_geo(x, i)) for the cloud points i whose interpolated hop-weighted distance
-  // (7.7) is within `support`: a Dijkstra search on path lengths from p1* and from p2*, cut where
-  // the path length alone exceeds the support (the hop-weighted distance is at least that).
-  template <class Add>
-  void geodesic_neighbors(const Location& loc, double support, const Add& add) const
-  {
-    typedef internal::Hop_reach Reach;
-    // The support holds few points: the seen ones in a short list, searched linearly.
-    struct Store
-    {
-      struct Seen
-      {
-        std::size_t vertex, predecessor;
-        Reach reach;
-        bool settled;
-      };
-      std::vector<Seen> seen;
-      Seen* at(std::size_t v)
-      {
-        for(Seen& s : seen)
-          if(s.vertex == v) return &s;
-        return nullptr;
-      }
-      const Reach* find(std::size_t v) { const Seen* s = at(v); return s ? &s->reach : nullptr; }
-      void set(std::size_t v, const Reach& r, std::size_t predecessor)
-      {
-        if(Seen* s = at(v)) *s = Seen{v, predecessor, r, s->settled};
-        else seen.push_back(Seen{v, predecessor, r, false});
-      }
-      std::size_t predecessor(std::size_t v) { return at(v)->predecessor; }
-      bool settled(std::size_t v) { const Seen* s = at(v); return s != nullptr && s->settled; }
-      void settle(std::size_t v) { at(v)->settled = true; }
-    };
-    const auto search = [&](std::size_t source, double offset, std::vector<std::pair<std::uint32_t, Reach>>& out) {
-      Store store;
-      internal::hop_weighted_dijkstra(
-        source, store,
-        [&](std::size_t v, const auto& f) {
-          for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) f(std::size_t(neighbor_[k]), length_[k]);
-        },
-        [&](double length) { return !(length + offset > support); },
-        [&](std::size_t v, const Reach& r) { out.push_back({std::uint32_t(v), r}); });
-    };
-    std::vector<std::pair<std::uint32_t, Reach>> from_first, from_second;
-    search(loc.first, loc.to_first, from_first);
-    if(loc.second != loc.first) search(loc.second, loc.to_second, from_second);
-    const double inf = std::numeric_limits<double>::infinity();
-    const auto hop_weighted = [](const Reach& r) { return r.length * double((std::max)(std::size_t(1), r.hops)); };
-    // d_geo = (1 - a)(d(p1*, p) + |p^ - p1*|) + a (d(p2*, p) + |p^ - p2*|); a point reached from one
-    // side only is taken at its distance from that side.
-    std::vector<std::pair<std::uint32_t, double>> distance;
-    for(const auto& [v, r] : from_first) distance.push_back({v, inf});
-    for(const auto& [v, r] : from_second) distance.push_back({v, inf});
-    std::sort(distance.begin(), distance.end());
-    distance.erase(std::unique(distance.begin(), distance.end(),
-                               [](const auto& a, const auto& b) { return a.first == b.first; }),
-                   distance.end());
-    const auto lookup = [](const std::vector<std::pair<std::uint32_t, Reach>>& list, std::uint32_t v) -> const Reach* {
-      for(const auto& s : list)
-        if(s.first == v) return &s.second;
-      return nullptr;
-    };
-    for(auto& [v, d] : distance) {
-      const Reach* a = lookup(from_first, v);
-      const Reach* b = lookup(from_second, v);
-      const double da = a ? hop_weighted(*a) + loc.to_first : inf, db = b ? hop_weighted(*b) + loc.to_second : inf;
-      d = (a && b) ? (1 - loc.along) * da + loc.along * db : (a ? da : db);
-      if(d <= support)
-        for(std::size_t member : members_[v]) add(member, d);
-    }
-  }
-
   Point_set_surface_options options_;
   Surface_weight weight_;
-  std::vector<double> coordinates_;              // 3 per point
-  std::vector<std::size_t> representative_;      // the lowest index of each point's group of coincident points
-  std::vector<std::vector<std::size_t>> members_; // of each representative
-  std::vector<std::size_t> start_;               // adjacency (CSR) of the r-SIG's real edges
-  std::vector<std::uint32_t> neighbor_;
-  std::vector<double> length_;
-  std::vector<double> longest_;                  // the longest edge at each point
+  internal::Cloud_graph graph_;  // the cloud, its r-SIG, the geodesic search
   std::unique_ptr<internal::Point_kd_tree> tree_;
   std::array<double, 6> box_{};  // the cloud's bounding box: minima, then maxima
   double margin_ = 0;            // how far beyond the box f is followed: the largest support

@@ -82,7 +82,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class F
 OutputIterator beta_skeleton(const PointRange& points, const FT& beta, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_points<ConcurrencyTag>(points, internal::Graph_kind::lune,
+  return internal::graph_of_points<ConcurrencyTag>(points, internal::Lune_family::lune,
                                                    beta, out, np);
 }
 
@@ -96,7 +96,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class F
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Edge_list make_beta_skeleton(const PointRange& points, const FT& beta, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Graph_kind::lune,
+  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Lune_family::lune,
                                                        beta, np);
 }
 
@@ -114,7 +114,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator beta_skeleton(const CGAL::Delaunay_triangulation_2<Traits, Tds>& triangulation, const FT& beta, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::lune,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::lune,
                                                           beta, out, np);
 }
 
@@ -125,7 +125,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator beta_skeleton(const CGAL::Delaunay_triangulation_3<Traits, Tds, Location_policy>& triangulation,
           const FT& beta, OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::lune,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::lune,
                                                           beta, out, np);
 }
 

@@ -69,7 +69,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class O
 OutputIterator delaunay_triangulation_edges(const PointRange& points, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_points<ConcurrencyTag>(points, internal::Graph_kind::triangulation_edges,
+  return internal::graph_of_points<ConcurrencyTag>(points, internal::Lune_family::triangulation_edges,
                                                    typename internal::Point_range_helper<PointRange, NamedParameters>::Geom_traits::FT(1), out, np);
 }
 
@@ -84,7 +84,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Edge_list make_delaunay_triangulation_edges(const PointRange& points, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Graph_kind::triangulation_edges,
+  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Lune_family::triangulation_edges,
                                                        typename internal::Point_range_helper<PointRange, NamedParameters>::Geom_traits::FT(1), np);
 }
 
@@ -102,7 +102,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator delaunay_triangulation_edges(const CGAL::Delaunay_triangulation_2<Traits, Tds>& triangulation, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::triangulation_edges,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::triangulation_edges,
                                                           1, out, np);
 }
 
@@ -113,7 +113,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator delaunay_triangulation_edges(const CGAL::Delaunay_triangulation_3<Traits, Tds, Location_policy>& triangulation,
           OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::triangulation_edges,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::triangulation_edges,
                                                           1, out, np);
 }
 

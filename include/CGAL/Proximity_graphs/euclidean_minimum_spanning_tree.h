@@ -73,7 +73,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class O
 OutputIterator euclidean_minimum_spanning_tree(const PointRange& points, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_points<ConcurrencyTag>(points, internal::Graph_kind::minimum_spanning_tree,
+  return internal::graph_of_points<ConcurrencyTag>(points, internal::Lune_family::minimum_spanning_tree,
                                                    typename internal::Point_range_helper<PointRange, NamedParameters>::Geom_traits::FT(1), out, np);
 }
 
@@ -87,7 +87,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Edge_list make_euclidean_minimum_spanning_tree(const PointRange& points, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Graph_kind::minimum_spanning_tree,
+  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Lune_family::minimum_spanning_tree,
                                                        typename internal::Point_range_helper<PointRange, NamedParameters>::Geom_traits::FT(1), np);
 }
 
@@ -105,7 +105,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator euclidean_minimum_spanning_tree(const CGAL::Delaunay_triangulation_2<Traits, Tds>& triangulation, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::minimum_spanning_tree,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::minimum_spanning_tree,
                                                           1, out, np);
 }
 
@@ -116,7 +116,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator euclidean_minimum_spanning_tree(const CGAL::Delaunay_triangulation_3<Traits, Tds, Location_policy>& triangulation,
           OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::minimum_spanning_tree,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::minimum_spanning_tree,
                                                           1, out, np);
 }
 

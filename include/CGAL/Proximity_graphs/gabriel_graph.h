@@ -80,7 +80,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class O
 OutputIterator gabriel_graph(const PointRange& points, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_points<ConcurrencyTag>(points, internal::Graph_kind::gabriel,
+  return internal::graph_of_points<ConcurrencyTag>(points, internal::Lune_family::gabriel,
                                                    typename internal::Point_range_helper<PointRange, NamedParameters>::Geom_traits::FT(1), out, np);
 }
 
@@ -94,7 +94,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Edge_list make_gabriel_graph(const PointRange& points, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Graph_kind::gabriel,
+  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Lune_family::gabriel,
                                                        typename internal::Point_range_helper<PointRange, NamedParameters>::Geom_traits::FT(1), np);
 }
 
@@ -112,7 +112,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator gabriel_graph(const CGAL::Delaunay_triangulation_2<Traits, Tds>& triangulation, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::gabriel,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::gabriel,
                                                           1, out, np);
 }
 
@@ -123,7 +123,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator gabriel_graph(const CGAL::Delaunay_triangulation_3<Traits, Tds, Location_policy>& triangulation,
           OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::gabriel,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::gabriel,
                                                           1, out, np);
 }
 

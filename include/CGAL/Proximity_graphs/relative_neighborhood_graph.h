@@ -78,7 +78,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class O
 OutputIterator relative_neighborhood_graph(const PointRange& points, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_points<ConcurrencyTag>(points, internal::Graph_kind::lune,
+  return internal::graph_of_points<ConcurrencyTag>(points, internal::Lune_family::lune,
                                                    typename internal::Point_range_helper<PointRange, NamedParameters>::Geom_traits::FT(2), out, np);
 }
 
@@ -92,7 +92,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Edge_list make_relative_neighborhood_graph(const PointRange& points, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Graph_kind::lune,
+  return internal::edge_list_of_points<ConcurrencyTag>(points, internal::Lune_family::lune,
                                                        typename internal::Point_range_helper<PointRange, NamedParameters>::Geom_traits::FT(2), np);
 }
 
@@ -110,7 +110,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator relative_neighborhood_graph(const CGAL::Delaunay_triangulation_2<Traits, Tds>& triangulation, OutputIterator out,
           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::lune,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::lune,
                                                           2, out, np);
 }
 
@@ -121,7 +121,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class Traits, class Tds, 
 OutputIterator relative_neighborhood_graph(const CGAL::Delaunay_triangulation_3<Traits, Tds, Location_policy>& triangulation,
           OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Graph_kind::lune,
+  return internal::graph_of_triangulation<ConcurrencyTag>(triangulation, internal::Lune_family::lune,
                                                           2, out, np);
 }
 

@@ -39,7 +39,9 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
-enum class Graph_kind { triangulation_edges, delaunay, gabriel, lune, minimum_spanning_tree };
+// The graphs of the Delaunay family as the engines build them: the RNG and the β-skeleton are one
+// lune graph of the engines (β = 2 and β ≥ 1); `Graph_kind` (graph_kinds.h) names them for users.
+enum class Lune_family { triangulation_edges, delaunay, gabriel, lune, minimum_spanning_tree };
 
 // The default traits of the triangulation graphs: `Proximity_graph_traits_2/3` of the kernel of
 // 2D and 3D points, the kernel itself for `Point_d` (the triangulation-free engine).
@@ -78,16 +80,16 @@ void check_beta(const FT& beta)
 
 template <class ConcurrencyTag, class GT, int D, class Triangulation>
 std::vector<Edge> run_graph(const Graph_builder<ConcurrencyTag, GT, D, Triangulation>& builder,
-                            Graph_kind kind, Neighborhood policy, const typename GT::FT& beta)
+                            Lune_family kind, Neighborhood policy, const typename GT::FT& beta)
 {
   switch(kind) {
-  case Graph_kind::triangulation_edges: return builder.triangulation_edges();
-  case Graph_kind::delaunay: return builder.delaunay_graph();
-  case Graph_kind::gabriel: return builder.gabriel(policy);
-  case Graph_kind::lune:
+  case Lune_family::triangulation_edges: return builder.triangulation_edges();
+  case Lune_family::delaunay: return builder.delaunay_graph();
+  case Lune_family::gabriel: return builder.gabriel(policy);
+  case Lune_family::lune:
     // β = 1 is the Gabriel graph, including its co-spherical candidates under the open policy.
     return beta == typename GT::FT(1) ? builder.gabriel(policy) : builder.lune_graph(beta, policy);
-  case Graph_kind::minimum_spanning_tree: return builder.minimum_spanning_tree();
+  case Lune_family::minimum_spanning_tree: return builder.minimum_spanning_tree();
   }
   return {};
 }
@@ -96,11 +98,11 @@ std::vector<Edge> run_graph(const Graph_builder<ConcurrencyTag, GT, D, Triangula
 // (at most 6 dimensions, Delaunay_graph_d.h), the others without a triangulation; writes the edges
 // to `out` and the duplicate groups to the `duplicate_groups_output` parameter.
 template <class ConcurrencyTag, class PointRange, class FT, class OutputIterator, class NP>
-OutputIterator dd_graph_of_points(const PointRange& range, Graph_kind kind, const FT& beta, OutputIterator out, const NP& np)
+OutputIterator dd_graph_of_points(const PointRange& range, Lune_family kind, const FT& beta, OutputIterator out, const NP& np)
 {
-  if(kind == Graph_kind::triangulation_edges || kind == Graph_kind::delaunay)
-    return delaunay_graph_of_points_d<ConcurrencyTag>(range, kind == Graph_kind::triangulation_edges, out, np);
-  if(kind == Graph_kind::lune) check_beta(beta);
+  if(kind == Lune_family::triangulation_edges || kind == Lune_family::delaunay)
+    return delaunay_graph_of_points_d<ConcurrencyTag>(range, kind == Lune_family::triangulation_edges, out, np);
+  if(kind == Lune_family::lune) check_beta(beta);
   const auto input = read_input_sites(range, np);
   report_duplicate_groups(input.duplicate_groups, np);
   if(input.size() < 2) return out;
@@ -108,9 +110,9 @@ OutputIterator dd_graph_of_points(const PointRange& range, Graph_kind kind, cons
   const Lune_graphs_d<ConcurrencyTag, FT> graphs(input.exact, input.input_index, frame, mapped_coordinates(input, frame));
   std::vector<Edge> edges;
   switch(kind) {
-  case Graph_kind::gabriel: edges = graphs.gabriel(neighborhood_of(np)); break;
-  case Graph_kind::lune: edges = graphs.lune_graph(beta, neighborhood_of(np)); break;
-  case Graph_kind::minimum_spanning_tree: edges = graphs.minimum_spanning_tree(); break;
+  case Lune_family::gabriel: edges = graphs.gabriel(neighborhood_of(np)); break;
+  case Lune_family::lune: edges = graphs.lune_graph(beta, neighborhood_of(np)); break;
+  case Lune_family::minimum_spanning_tree: edges = graphs.minimum_spanning_tree(); break;
   default: break;
   }
   for(const Edge& e : edges) *out++ = e;
@@ -118,7 +120,7 @@ OutputIterator dd_graph_of_points(const PointRange& range, Graph_kind kind, cons
 }
 
 template <class ConcurrencyTag, class PointRange, class OutputIterator, class NP>
-OutputIterator triangulation_graph_of_points(const PointRange& range, Graph_kind kind,
+OutputIterator triangulation_graph_of_points(const PointRange& range, Lune_family kind,
                                              const typename Point_range_helper<PointRange, NP>::Geom_traits::FT& beta,
                                              OutputIterator out, const NP& np)
 {
@@ -126,7 +128,7 @@ OutputIterator triangulation_graph_of_points(const PointRange& range, Graph_kind
   typedef typename Helper::Geom_traits GT;
   constexpr int D = Helper::dimension;
 
-  if(kind == Graph_kind::lune) check_beta(beta);
+  if(kind == Lune_family::lune) check_beta(beta);
   const GT gt = Helper::geom_traits(np);
   const Duplicates_policy duplicates = duplicates_policy_of(np);
   typename Dimension_tools<GT, D>::Triangulation dt(gt);
@@ -143,7 +145,7 @@ OutputIterator triangulation_graph_of_points(const PointRange& range, Graph_kind
 // The whole pipeline on a point range: 2D and 3D points through a Delaunay triangulation, Point_d
 // without one.
 template <class ConcurrencyTag, class PointRange, class OutputIterator, class NP>
-OutputIterator graph_of_points(const PointRange& range, Graph_kind kind,
+OutputIterator graph_of_points(const PointRange& range, Lune_family kind,
                                const typename Point_range_helper<PointRange, NP>::Geom_traits::FT& beta,
                                OutputIterator out, const NP& np)
 {
@@ -155,18 +157,17 @@ OutputIterator graph_of_points(const PointRange& range, Graph_kind kind,
 
 // The same on an existing triangulation whose vertex infos are the indices to report.
 template <class ConcurrencyTag, class Triangulation, class Beta, class OutputIterator, class NP>
-OutputIterator graph_of_triangulation(const Triangulation& dt, Graph_kind kind, const Beta& beta_value,
+OutputIterator graph_of_triangulation(const Triangulation& dt, Lune_family kind, const Beta& beta_value,
                                       OutputIterator out, const NP& np)
 {
   typedef typename Triangulation::Point Point;
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
   constexpr int D = CGAL::Ambient_dimension<Point, Kernel>::value;
   typedef std::conditional_t<D == 2, Proximity_graph_traits_2<Kernel>, Proximity_graph_traits_3<Kernel>> Default_traits;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t, NP,
-                                                             Default_traits>::type GT;
+  typedef typename Geom_traits_of<NP, Default_traits>::type GT;
   const typename GT::FT beta(beta_value);
-  if(kind == Graph_kind::lune) check_beta(beta);
-  const GT gt = parameters::choose_parameter<GT>(parameters::get_parameter(np, CGAL::internal_np::geom_traits));
+  if(kind == Lune_family::lune) check_beta(beta);
+  const GT gt = Geom_traits_of<NP, Default_traits>::get(np);
 
   std::size_t size = 0;
   for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
@@ -194,7 +195,7 @@ Named_parameters<T, Tag, Base> extend(const CGAL::Named_function_parameters<T, T
 
 // `make_*()`: the graph as an `Edge_list`.
 template <class ConcurrencyTag, class PointRange, class NP>
-Edge_list edge_list_of_points(const PointRange& range, Graph_kind kind,
+Edge_list edge_list_of_points(const PointRange& range, Lune_family kind,
                               const typename Point_range_helper<PointRange, NP>::Geom_traits::FT& beta,
                               const NP& np)
 {

@@ -30,6 +30,17 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
+// The `geom_traits` named parameter, `Default` when it is not given.
+template <class NP, class Default>
+struct Geom_traits_of
+{
+  typedef typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t, NP, Default>::type type;
+  static type get(const NP& np)
+  {
+    return parameters::choose_parameter<type>(parameters::get_parameter(np, CGAL::internal_np::geom_traits));
+  }
+};
+
 // The one decoding of a point range and its named parameters: the point map (default identity),
 // the point type and its kernel. `Default_traits` is what `geom_traits` defaults to; each family
 // passes its own (manual, section "Architecture").
@@ -42,17 +53,13 @@ struct Point_range
   typedef std::decay_t<typename boost::property_traits<Point_map>::value_type> Point;
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
   typedef std::conditional_t<std::is_void<DefaultTraits>::value, Kernel, DefaultTraits> Default_traits;
-  typedef typename CGAL::internal_np::Lookup_named_param_def<
-    CGAL::internal_np::geom_traits_t, NP, Default_traits>::type Geom_traits;
+  typedef typename Geom_traits_of<NP, Default_traits>::type Geom_traits;
 
   static Point_map point_map(const NP& np)
   {
     return parameters::choose_parameter<Point_map>(parameters::get_parameter(np, CGAL::internal_np::point_map));
   }
-  static Geom_traits geom_traits(const NP& np)
-  {
-    return parameters::choose_parameter<Geom_traits>(parameters::get_parameter(np, CGAL::internal_np::geom_traits));
-  }
+  static Geom_traits geom_traits(const NP& np) { return Geom_traits_of<NP, Default_traits>::get(np); }
 };
 
 // The largest number of input points, duplicates included, that the package takes: the

@@ -11,6 +11,7 @@
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 #include <CGAL/Proximity_graphs/internal/arithmetic/Distance_bracket.h>
+#include <CGAL/Proximity_graphs/internal/input/Duplicate_groups.h>
 #include <CGAL/Proximity_graphs/internal/metric/Search_structure_choice.h>
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/platform/parallel.h>
@@ -222,9 +223,9 @@ Nearest_neighbor_lists nearest_centroid_neighbors(const PointRange& points, std:
       }
     },
     16);
-  for(const auto& group : input.duplicate_groups) // coincident points share their site's row
-    for(std::size_t m = 1; m < group.size(); ++m)
-      std::copy_n(lists.neighbors.data() + group[0] * k, k, lists.neighbors.data() + group[m] * k);
+  for_each_duplicate(input.duplicate_groups, [&](std::size_t m, std::size_t r) { // coincident points share a row
+    std::copy_n(lists.neighbors.data() + r * k, k, lists.neighbors.data() + m * k);
+  });
   return lists;
 }
 

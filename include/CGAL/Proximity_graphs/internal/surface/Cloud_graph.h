@@ -1,0 +1,257 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_SURFACE_CLOUD_GRAPH_H
+#define CGAL_PROXIMITY_GRAPHS_INTERNAL_SURFACE_CLOUD_GRAPH_H
+
+#include <CGAL/Proximity_graphs/Edge_list.h>
+#include <CGAL/Proximity_graphs/Influence_graph.h>
+#include <CGAL/Proximity_graphs/internal/algorithms/Exact_kruskal.h>
+#include <CGAL/Proximity_graphs/internal/algorithms/Hop_weighted_dijkstra.h>
+#include <CGAL/Proximity_graphs/internal/input/Duplicate_groups.h>
+
+#include <CGAL/enum.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Proximity_graphs {
+namespace internal {
+
+// Where a location sits on the cloud's graph (manual, section "What the Graph Does"): its nearest
+// cloud point p1*, the other end p2* of the edge at p1* nearest to it, and the closest point p^ of
+// that edge, `along` the edge from p1*.
+struct Geodesic_source
+{
+  std::size_t first = 0, second = 0; // p1* and p2*
+  double along = 0;                  // |p^ - p1*| / |p2* - p1*|
+  double to_first = 0, to_second = 0; // |p^ - p1*|, |p^ - p2*|
+};
+
+// The cloud and its r-sphere-of-influence graph as the surface uses them: double coordinates,
+// the groups of coincident points (every member is reached through its representative), the real
+// edges as an adjacency with their lengths, the longest edge at each point, the geodesic search
+// and the propagation of normals along the graph.
+class Cloud_graph
+{
+public:
+  Cloud_graph() = default;
+
+  // `coordinates`: 3 per point; `g`: its r-SIG (only its real edges are used)
+  Cloud_graph(std::vector<double> coordinates, const Influence_graph& g) : coordinates_(std::move(coordinates))
+  {
+    const std::size_t n = size();
+    representative_ = representatives(n, g.duplicate_groups);
+    members_ = site_members(n, g.duplicate_groups);
+    start_.assign(n + 1, 0);
+    const std::vector<Edge> real = g.real_edges();
+    for(const Edge& e : real) {
+      ++start_[e.first + 1];
+      ++start_[e.second + 1];
+    }
+    for(std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+    neighbor_.resize(start_[n]);
+    length_.resize(start_[n]);
+    std::vector<std::size_t> cursor(start_.begin(), start_.end() - 1);
+    longest_.assign(n, 0.0);
+    for(const Edge& e : real) {
+      const double l = std::sqrt(squared_distance(at(e.first), at(e.second)));
+      for(const auto& [a, b] : {std::make_pair(e.first, e.second), std::make_pair(e.second, e.first)}) {
+        neighbor_[cursor[a]] = std::uint32_t(b);
+        length_[cursor[a]++] = l;
+        longest_[a] = (std::max)(longest_[a], l);
+      }
+    }
+    for(std::size_t i = 0; i < n; ++i) longest_[i] = longest_[representative_[i]];
+  }
+
+  std::size_t size() const { return coordinates_.size() / 3; }
+  const std::vector<double>& coordinates() const { return coordinates_; }
+  const double* at(std::size_t i) const { return coordinates_.data() + 3 * i; }
+  std::size_t representative(std::size_t i) const { return representative_[i]; }
+  // the longest real edge at point i (that of its representative)
+  double longest_edge(std::size_t i) const { return longest_[i]; }
+  double longest_edge() const { return longest_.empty() ? 0.0 : *std::max_element(longest_.begin(), longest_.end()); }
+  // the edges at v are the positions k in [edges_begin(v), edges_end(v)), to neighbor(k), of length(k)
+  std::size_t edges_begin(std::size_t v) const { return start_[v]; }
+  std::size_t edges_end(std::size_t v) const { return start_[v + 1]; }
+  std::size_t neighbor(std::size_t k) const { return neighbor_[k]; }
+  double length(std::size_t k) const { return length_[k]; }
+
+  static double squared_distance(const double* a, const double* b)
+  {
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+  }
+
+  // Calls add(i, d_geo(x, i)) for the cloud points i whose interpolated hop-weighted distance
+  // (manual, section "What the Graph Does") is within `support`: a Dijkstra search on path lengths
+  // from p1* and from p2*, cut where the path length alone exceeds the support (the hop-weighted
+  // distance is at least that).
+  template <class Add>
+  void geodesic_neighbors(const Geodesic_source& loc, double support, const Add& add) const
+  {
+    typedef Hop_reach Reach;
+    // The support holds few points: the seen ones in a short list, searched linearly.
+    struct Store
+    {
+      struct Seen
+      {
+        std::size_t vertex, predecessor;
+        Reach reach;
+        bool settled;
+      };
+      std::vector<Seen> seen;
+      Seen* at(std::size_t v)
+      {
+        for(Seen& s : seen)
+          if(s.vertex == v) return &s;
+        return nullptr;
+      }
+      const Reach* find(std::size_t v) { const Seen* s = at(v); return s ? &s->reach : nullptr; }
+      void set(std::size_t v, const Reach& r, std::size_t predecessor)
+      {
+        if(Seen* s = at(v)) *s = Seen{v, predecessor, r, s->settled};
+        else seen.push_back(Seen{v, predecessor, r, false});
+      }
+      std::size_t predecessor(std::size_t v) { return at(v)->predecessor; }
+      bool settled(std::size_t v) { const Seen* s = at(v); return s != nullptr && s->settled; }
+      void settle(std::size_t v) { at(v)->settled = true; }
+    };
+    const auto search = [&](std::size_t source, double offset, std::vector<std::pair<std::uint32_t, Reach>>& out) {
+      Store store;
+      hop_weighted_dijkstra(
+        source, store,
+        [&](std::size_t v, const auto& f) {
+          for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) f(std::size_t(neighbor_[k]), length_[k]);
+        },
+        [&](double length) { return !(length + offset > support); },
+        [&](std::size_t v, const Reach& r) { out.push_back({std::uint32_t(v), r}); });
+    };
+    std::vector<std::pair<std::uint32_t, Reach>> from_first, from_second;
+    search(loc.first, loc.to_first, from_first);
+    if(loc.second != loc.first) search(loc.second, loc.to_second, from_second);
+    const double inf = std::numeric_limits<double>::infinity();
+    const auto hop_weighted = [](const Reach& r) { return r.length * double((std::max)(std::size_t(1), r.hops)); };
+    // d_geo = (1 - a)(d(p1*, p) + |p^ - p1*|) + a (d(p2*, p) + |p^ - p2*|); a point reached from one
+    // side only is taken at its distance from that side.
+    std::vector<std::pair<std::uint32_t, double>> distance;
+    for(const auto& [v, r] : from_first) distance.push_back({v, inf});
+    for(const auto& [v, r] : from_second) distance.push_back({v, inf});
+    std::sort(distance.begin(), distance.end());
+    distance.erase(std::unique(distance.begin(), distance.end(),
+                               [](const auto& a, const auto& b) { return a.first == b.first; }),
+                   distance.end());
+    const auto lookup = [](const std::vector<std::pair<std::uint32_t, Reach>>& list, std::uint32_t v) -> const Reach* {
+      for(const auto& s : list)
+        if(s.first == v) return &s.second;
+      return nullptr;
+    };
+    for(auto& [v, d] : distance) {
+      const Reach* a = lookup(from_first, v);
+      const Reach* b = lookup(from_second, v);
+      const double da = a ? hop_weighted(*a) + loc.to_first : inf, db = b ? hop_weighted(*b) + loc.to_second : inf;
+      d = (a && b) ? (1 - loc.along) * da + loc.along * db : (a ? da : db);
+      if(d <= support)
+        for(std::size_t member : members_[v]) add(member, d);
+    }
+  }
+
+
+  // Hoppe's propagation of the unoriented `normal`s (3 per point, those of the representatives are
+  // read): a minimum spanning forest of the graph under the cost below (the package's one
+  // Kruskal), each tree rooted at its highest point with its normal turned upwards; each point's
+  // normal is flipped to agree with its parent's.
+  std::vector<double> oriented_normals(std::vector<double> normal) const
+  {
+    const std::size_t n = size();
+    // 1 - |n_v . n_w| as Hoppe's, plus how much the edge runs along the two normals: an edge
+    // across a thin part (the two sides of an ear) joins nearly parallel normals too, and flipping
+    // over it would orient one side inwards; the tree goes around such parts. The cost does not
+    // depend on the signs of the normals, so the forest can be found before any flip.
+    typedef Kruskal_item<std::uint32_t> Item;
+    std::vector<Item> items;
+    for(std::size_t v = 0; v < n; ++v)
+      for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) {
+        const std::size_t w = neighbor_[k];
+        if(w < v) continue;
+        double c = 0, across_v = 0, across_w = 0;
+        for(std::size_t j = 0; j < 3; ++j) {
+          c += normal[3 * v + j] * normal[3 * w + j];
+          const double e = (at(w)[j] - at(v)[j]) / length_[k];
+          across_v += e * normal[3 * v + j];
+          across_w += e * normal[3 * w + j];
+        }
+        items.push_back({1 - std::abs(c) + std::abs(across_v) + std::abs(across_w), v, w, std::uint32_t(v), std::uint32_t(w)});
+      }
+    // plain doubles: the orientation needs a forest of small cost, not an exact one
+    const std::vector<Edge> forest = exact_kruskal(
+      std::move(items), n, [](double, double) { return false; }, [](const Item&, const Item&) { return EQUAL; });
+    std::vector<std::size_t> first(n + 1, 0), next_to(2 * forest.size());
+    for(const Edge& e : forest) {
+      ++first[e.first + 1];
+      ++first[e.second + 1];
+    }
+    for(std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+    std::vector<std::size_t> cursor(first.begin(), first.end() - 1);
+    for(const Edge& e : forest) {
+      next_to[cursor[e.first]++] = e.second;
+      next_to[cursor[e.second]++] = e.first;
+    }
+    std::vector<char> done(n, 0);
+    std::vector<std::size_t> by_height;
+    for(std::size_t i = 0; i < n; ++i)
+      if(representative_[i] == i) by_height.push_back(i);
+    std::sort(by_height.begin(), by_height.end(), [&](std::size_t a, std::size_t b) {
+      return at(a)[2] != at(b)[2] ? at(a)[2] > at(b)[2] : a < b;
+    });
+    std::vector<std::size_t> stack;
+    for(std::size_t root : by_height) {
+      if(done[root]) continue;
+      if(normal[3 * root + 2] < 0)
+        for(int k = 0; k < 3; ++k) normal[3 * root + std::size_t(k)] = -normal[3 * root + std::size_t(k)];
+      done[root] = 1;
+      stack.push_back(root);
+      while(!stack.empty()) {
+        const std::size_t parent = stack.back();
+        stack.pop_back();
+        for(std::size_t k = first[parent]; k < first[parent + 1]; ++k) {
+          const std::size_t v = next_to[k];
+          if(done[v]) continue;
+          done[v] = 1;
+          double agreement = 0;
+          for(int j = 0; j < 3; ++j) agreement += normal[3 * v + std::size_t(j)] * normal[3 * parent + std::size_t(j)];
+          if(agreement < 0)
+            for(int j = 0; j < 3; ++j) normal[3 * v + std::size_t(j)] = -normal[3 * v + std::size_t(j)];
+          stack.push_back(v);
+        }
+      }
+    }
+    return normal;
+  }
+
+
+private:
+  std::vector<double> coordinates_;               // 3 per point
+  std::vector<std::size_t> representative_;       // the lowest index of each point's group of coincident points
+  std::vector<std::vector<std::size_t>> members_; // of each representative
+  std::vector<std::size_t> start_;                // adjacency (CSR) of the real edges
+  std::vector<std::uint32_t> neighbor_;
+  std::vector<double> length_;
+  std::vector<double> longest_;                   // the longest edge at each point
+};
+
+} // namespace internal
+} // namespace Proximity_graphs
+} // namespace CGAL
+
+#endif // CGAL_PROXIMITY_GRAPHS_INTERNAL_SURFACE_CLOUD_GRAPH_H
