@@ -2,9 +2,14 @@
 
 find_package(Threads REQUIRED)
 
-# Three translation units: the graphs, the training-set commands (edit, clean, classify) and the
-# point-cloud surface commands (evaluate, project, intersect, mesh).
-add_executable(proximity_graph proximity_graph.cpp classification_commands.cpp surface_commands.cpp)
+# Four translation units: the small main, the graph commands, the training-set commands (edit,
+# clean, classify) and the point-cloud surface commands (evaluate, project, intersect, mesh).
+add_executable(proximity_graph
+  proximity_graph.cpp
+  commands/graph_commands.cpp
+  commands/classification_commands.cpp
+  commands/surface_commands.cpp)
+target_include_directories(proximity_graph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(proximity_graph PRIVATE pg_with_tbb Threads::Threads)
 set_target_properties(proximity_graph PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1009,6 +1009,31 @@ case_help() {
   expect_rc 0 && grep -q '^Usage: proximity_graph GRAPH' out || fail "-h"
   run --version
   expect_rc 0 && grep -q '^proximity_graph [0-9]' out || fail "--version"
+  # The overview lists every command; each command's help names its own options only.
+  run --help
+  for word in edit clean classify evaluate project intersect mesh ncn; do
+    grep -qF -- "$word" out || fail "--help does not mention $word"
+  done
+  run edit --help
+  expect_rc 0 && grep -q '^Usage: proximity_graph edit' out || fail "edit --help"
+  grep -qF -- --output-csv out && ! grep -qF -- --beta out || fail "edit --help shows other options"
+  run knn -h --k 3
+  expect_rc 0 && grep -qF -- --mutual out && ! grep -qF -- --closed out || fail "knn -h shows other options"
+  run mesh --help
+  expect_rc 0 && grep -qF -- --facet-size out || fail "mesh --help"
+  run evaluate --help
+  expect_rc 0 && ! grep -qF -- --facet-size out || fail "evaluate --help shows the options of mesh"
+  # Every option a help names is one the command takes.
+  local command option
+  for command in delaunay delaunay-triangulation gabriel rng beta mst sig rsig udg knn ncn \
+                 edit clean classify evaluate project intersect mesh; do
+    run "$command" --help
+    for option in $(sed -n 's/^  \(-[a-z], \)\{0,1\}\(--[a-z-]*\).*/\2/p' out); do
+      [ "$option" = --help ] && continue
+      run "$command" "$option"
+      if grep -q "unknown option\|does not apply" err; then fail "$command --help names $option, which it does not take"; fi
+    done
+  done
 }
 
 # Checks MST <= RNG <= closed Gabriel <= Delaunay triangulation <= Delaunay graph (as edge

@@ -9,10 +9,12 @@
 // becomes points of its dimension (Point_2, Point_3, or Point_d of Epick_d above 3) with string
 // labels; the library decides everything exactly on the doubles read.
 
-#include "classification_commands.h"
+#include "commands/classification_commands.h"
 
+#include "cli/arguments.h"
+#include "cli/help.h"
+#include "cli/option_values.h"
 #include "cli_error.h"
-#include "command_arguments.h"
 #include "number_parsing.h"
 #include "table_reader.h"
 
@@ -20,6 +22,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
+#include <CGAL/Proximity_graphs/graph_kinds.h>
 #include <CGAL/Proximity_graphs/nearest_neighbor_classifier.h>
 #include <CGAL/Proximity_graphs/training_set_cleaning.h>
 #include <CGAL/Proximity_graphs/training_set_editing.h>
@@ -41,6 +44,9 @@ const char* const program_name = "proximity_graph";
 
 enum class Command { edit, clean, classify };
 
+const std::pair<const char*, Command> command_names[] = {
+  {"edit", Command::edit}, {"clean", Command::clean}, {"classify", Command::classify}};
+
 struct Training_options
 {
   Command command = Command::edit;
@@ -57,81 +63,129 @@ struct Training_options
   bool quiet = false;
 };
 
-// The graphs of each command, as named on the command line.
-struct Graph_name
+Command command_of(std::string_view name)
 {
-  const char* name;
-  PG::Training_graph graph;
-};
-const Graph_name graph_names[] = {{"delaunay", PG::Training_graph::delaunay},
-                                  {"gabriel", PG::Training_graph::gabriel},
-                                  {"rng", PG::Training_graph::relative_neighborhood},
-                                  {"sig", PG::Training_graph::sphere_of_influence},
-                                  {"knn", PG::Training_graph::k_nearest_neighbors},
-                                  {"ncn", PG::Training_graph::nearest_centroid_neighbors}};
+  for(const auto& [n, c] : command_names)
+    if(name == n) return c;
+  return Command::edit;
+}
 
 std::string command_name(Command c)
 {
-  return c == Command::edit ? "edit" : (c == Command::clean ? "clean" : "classify");
+  for(const auto& [n, command] : command_names)
+    if(command == c) return n;
+  return "";
 }
 
-std::size_t parse_positive(const std::string& option, const std::string& text, bool allow_zero = false)
+// The graphs editing (or cleaning) takes, by their names in the library's table.
+std::vector<const PG::Graph_kind_info*> training_graphs(Command c)
 {
-  std::size_t v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if(text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || (v == 0 && !allow_zero))
-    throw Cli_error(option + " must be an integer >= " + (allow_zero ? "0" : "1") + ", got " +
-                    internal::quoted_token(text));
-  return v;
+  std::vector<const PG::Graph_kind_info*> graphs;
+  for(const PG::Graph_kind_info& g : PG::graph_kinds())
+    if(c == Command::edit ? g.editing : g.cleaning) graphs.push_back(&g);
+  return graphs;
 }
 
-CGAL::Exact_rational parse_fraction(const std::string& text)
+// The values of --graph: the training graphs, and for edit Wilson's editing.
+std::vector<std::string> graph_choices(Command c)
 {
-  Rational q;
-  const Parse_status st = parse_rational(text, q);
-  if(st != Parse_status::ok)
-    throw Cli_error("--fraction " + internal::quoted_token(text) + " " + parse_status_message(st) +
-                    " (it must be a number between 0 and 1, such as 0.5 or 2/3)");
-  const CGAL::Exact_rational f(q.get());
-  if(f < 0 || f > 1) throw Cli_error("--fraction must be between 0 and 1, got " + internal::quoted_token(text));
-  return f;
+  std::vector<std::string> names;
+  for(const PG::Graph_kind_info* g : training_graphs(c)) names.push_back(g->name);
+  if(c == Command::edit) names.push_back("wilson");
+  return names;
+}
+
+// "gabriel, rng" (`last` "or"): the training graphs of `c` that take a Graph_parameter bit (all: 0).
+std::string training_graphs_taking(Command c, unsigned parameter, const char* last = " and ")
+{
+  std::vector<std::string> names;
+  for(const PG::Graph_kind_info* g : training_graphs(c))
+    if(parameter == 0 || g->takes(parameter)) names.push_back(g->name);
+  std::string text;
+  for(std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? last : ", ") + names[i];
+  return text;
+}
+
+// The options of each command, with their help.
+const std::vector<Option>& options_of(Command c)
+{
+  static const std::vector<Option> edit = {
+    {"--graph", nullptr, "G",
+     wrapped("the graph whose neighbours decide: " + training_graphs_taking(Command::edit, 0, " or ") +
+               " (see 'proximity_graph GRAPH --help'); or wilson: Wilson's editing, a row goes when its k "
+               "nearest rows give another label",
+             52)},
+    {"--k", nullptr, "K", "wilson: the number of nearest rows (3)"},
+    {"--closed", nullptr, nullptr,
+     "closed neighbourhoods for " + training_graphs_taking(Command::edit, PG::graph_parameter_neighborhood)},
+    {"--output-csv", nullptr, "FILE", "write the kept rows as CSV instead"},
+  };
+  static const std::vector<Option> clean = {
+    {"--graph", nullptr, "G",
+     wrapped("the graph: " + training_graphs_taking(Command::clean, 0, " or ") +
+               " (see 'proximity_graph GRAPH --help')",
+             52)},
+    {"--k", nullptr, "K", training_graphs_taking(Command::clean, PG::graph_parameter_k) + ": the number of neighbours (3)"},
+    {"--r", nullptr, "K",
+     training_graphs_taking(Command::clean, PG::graph_parameter_r) + ": r of the r-sphere of influence (1)"},
+    {"--closed", nullptr, nullptr,
+     "closed neighbourhoods for " + training_graphs_taking(Command::clean, PG::graph_parameter_neighborhood)},
+    {"--fraction", nullptr, "F",
+     "a row goes only when the winning label holds at least\nF of its neighbours (0.5, 2/3; exact)"},
+    {"--rounds", nullptr, "N|all", "repeat on the rows left, N times at most (1)"},
+    {"--output-csv", nullptr, "FILE", "write the kept rows as CSV instead"},
+  };
+  static const std::vector<Option> classify = {
+    {"--k", nullptr, "K", "the number of nearest rows that vote (1)"},
+  };
+  static const std::vector<Option> table = {
+    {"--label-column", nullptr, "N", "the label column, 0-based (default: the last)"},
+    {"--label-name", nullptr, "NAME", "the label column by its header name"},
+    {"--input-format", nullptr, "csv|arff", "instead of recognising the format"},
+    {"--quiet", "-q", nullptr, "no summary on stderr"},
+  };
+  static const auto with_table = [](std::vector<Option> own) {
+    own.insert(own.end(), table.begin(), table.end());
+    return own;
+  };
+  static const std::vector<Option> all[] = {with_table(edit), with_table(clean), with_table(classify)};
+  return all[int(c)];
 }
 
 Training_options parse_arguments(int argc, char** argv)
 {
   Training_options o;
-  const std::string_view c = argv[1];
-  o.command = c == "edit" ? Command::edit : (c == "clean" ? Command::clean : Command::classify);
+  o.command = command_of(argv[1]);
   const std::string cmd = command_name(o.command);
-  o.inputs = parse_command_arguments(argc, argv, [&](const std::string& a, const auto& value) {
-    const bool selecting = o.command != Command::classify;
-    if(a == "--graph" && selecting) o.graph = value();
-    else if(a == "--k") o.k = parse_positive("--k", value());
-    else if(a == "--r" && o.command == Command::clean) o.r = parse_positive("--r", value());
-    else if(a == "--closed" && selecting) o.neighborhood = PG::Neighborhood::closed;
-    else if(a == "--fraction" && o.command == Command::clean) o.fraction = parse_fraction(o.fraction_text = value());
-    else if(a == "--rounds" && o.command == Command::clean) {
-      const std::string v = value();
-      o.rounds = v == "all" ? 0 : parse_positive("--rounds", v);
-    } else if(a == "--output-csv" && selecting) o.output_csv = value();
-    else if(a == "--label-column") o.table.label_column = parse_positive("--label-column", value(), true);
-    else if(a == "--label-name") o.table.label_name = value();
+  o.inputs = parse_options(argc, argv, 2, options_of(o.command), Option_syntax::separate, cmd,
+                           [&](const Option& option, const std::string& v) {
+    const std::string a = option.name;
+    if(a == "--graph") o.graph = v;
+    else if(a == "--k") o.k = parse_table_count("--k", v);
+    else if(a == "--r") o.r = parse_table_count("--r", v);
+    else if(a == "--closed") o.neighborhood = PG::Neighborhood::closed;
+    else if(a == "--fraction") o.fraction = parse_fraction("--fraction", o.fraction_text = v);
+    else if(a == "--rounds") o.rounds = v == "all" ? 0 : parse_table_count("--rounds", v);
+    else if(a == "--output-csv") o.output_csv = v;
+    else if(a == "--label-column") o.table.label_column = parse_table_count("--label-column", v, true);
+    else if(a == "--label-name") o.table.label_name = v;
     else if(a == "--input-format") {
-      const std::string v = value();
       if(v == "csv") o.table.format = Table_format::csv;
       else if(v == "arff") o.table.format = Table_format::arff;
       else throw Cli_error("--input-format must be csv or arff, got " + internal::quoted_token(v));
-    } else if(a == "--quiet" || a == "-q") o.quiet = true;
-    else throw Cli_error("unknown option " + internal::quoted_token(a) + " for " + cmd + " (see --help)");
+    } else if(a == "--quiet") o.quiet = true;
   });
   const std::size_t wanted = o.command == Command::classify ? 2 : 1;
   if(o.inputs.size() != wanted)
     throw Cli_error(cmd + " takes " + (wanted == 1 ? "one input, TRAIN" : "two inputs, TRAIN and QUERY") + "; got " +
                     std::to_string(o.inputs.size()));
   if(o.command == Command::classify) return o;
-  if(o.graph.empty())
-    throw Cli_error(cmd + " needs --graph " +
-                    (o.command == Command::edit ? "delaunay|gabriel|rng|wilson" : "delaunay|gabriel|rng|sig|knn|ncn"));
+  if(o.graph.empty()) {
+    std::string choices;
+    for(const std::string& g : graph_choices(o.command)) choices += (choices.empty() ? "" : "|") + g;
+    throw Cli_error(cmd + " needs --graph " + choices);
+  }
   return o;
 }
 
@@ -141,15 +195,17 @@ PG::Training_graph_options graph_options(const Training_options& o)
   g.neighborhood = o.neighborhood;
   g.r = o.r;
   g.k = o.k == 0 ? 3 : o.k;
-  const bool editing = o.command == Command::edit;
-  for(const Graph_name& n : graph_names)
-    if(o.graph == n.name && (!editing || n.graph <= PG::Training_graph::relative_neighborhood)) {
-      g.graph = n.graph;
+  for(const PG::Graph_kind_info* t : training_graphs(o.command))
+    if(o.graph == t->name) {
+      g.graph = t->kind;
       return g;
     }
-  throw Cli_error("unknown graph " + internal::quoted_token(o.graph) + " for " + command_name(o.command) +
-                  " (choose " + (editing ? "delaunay, gabriel, rng or wilson" : "delaunay, gabriel, rng, sig, knn or ncn") +
-                  ")");
+  const std::vector<std::string> choices = graph_choices(o.command);
+  std::string list;
+  for(std::size_t i = 0; i < choices.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+  throw Cli_error("unknown graph " + internal::quoted_token(o.graph) + " for " + command_name(o.command) + " (choose " +
+                  list + ")");
 }
 
 // The shortest decimal that reads back as the same double.
@@ -303,7 +359,9 @@ int run_with(const Training_options& o, const Labelled_table& train)
 
 bool is_classification_command(std::string_view name)
 {
-  return name == "edit" || name == "clean" || name == "classify";
+  for(const auto& entry : command_names)
+    if(name == entry.first) return true;
+  return false;
 }
 
 int run_classification_command(int argc, char** argv)
@@ -323,34 +381,41 @@ int run_classification_command(int argc, char** argv)
   }
 }
 
-void print_classification_help(std::FILE* out)
+const char* const table_help =
+  "Tables: comma-separated, a header row optional (recognised by a field that is\n"
+  "not a number), one label column of strings, numeric features; ARFF with\n"
+  "numeric attributes and a nominal class. QUERY rows have the features only or\n"
+  "the columns of TRAIN. Ties: nearest rows in order of distance, then row; a\n"
+  "tie of votes goes to the label of the nearest row among the tied labels.\n";
+
+std::string classification_command_help(std::string_view name)
 {
-  std::fputs("\n"
-             "Training-set commands (TRAIN, QUERY: CSV or ARFF tables; see below):\n"
-             "  edit --graph G TRAIN      prints the rows (0-based, ascending) kept by editing:\n"
-             "                            a row goes when all its neighbours in graph G\n"
-             "                            (delaunay, gabriel, rng) have its label; wilson:\n"
-             "                            Wilson's editing with the k nearest rows (--k, 3)\n"
-             "  clean --graph G TRAIN     prints the rows kept by cleaning: a row goes when\n"
-             "                            another label wins among its neighbours in G\n"
-             "                            (delaunay, gabriel, rng, sig with --r, knn with --k,\n"
-             "                            ncn: the k nearest centroid neighbours; k = 3\n"
-             "                            unless --k)\n"
-             "      --fraction F          ... and holds at least F of them (0.5, 2/3; exact)\n"
-             "      --rounds N|all        repeat on the rows left, N times at most (1)\n"
-             "  classify [--k K] TRAIN QUERY\n"
-             "                            prints the k-NN label (K = 1) of each QUERY row\n"
-             "  --closed                  closed neighbourhoods for gabriel and rng\n"
-             "  --output-csv FILE         edit, clean: write the kept rows as CSV instead\n"
-             "  --label-column N          the label column, 0-based (default: the last)\n"
-             "  --label-name NAME         the label column by its header name\n"
-             "  --input-format csv|arff   instead of recognising the format\n"
-             "Tables: comma-separated, a header row optional (recognised by a field that is\n"
-             "not a number), one label column of strings, numeric features; ARFF with\n"
-             "numeric attributes and a nominal class. QUERY rows have the features only or\n"
-             "the columns of TRAIN. Ties: nearest rows in order of distance, then row; a\n"
-             "tie of votes goes to the label of the nearest row among the tied labels.\n",
-             out);
+  const Command c = command_of(name);
+  std::string h;
+  if(c == Command::edit)
+    h = "Usage: proximity_graph edit --graph G [options] TRAIN\n\n"
+        "Prints the rows of TRAIN (0-based, ascending) that editing keeps: a row goes\n"
+        "when all its neighbours in the graph G have its label.\n";
+  else if(c == Command::clean)
+    h = "Usage: proximity_graph clean --graph G [options] TRAIN\n\n"
+        "Prints the rows of TRAIN (0-based, ascending) that cleaning keeps: a row goes\n"
+        "when another label wins among its neighbours in the graph G.\n";
+  else
+    h = "Usage: proximity_graph classify [options] TRAIN QUERY\n\n"
+        "Prints the label that the k nearest rows of TRAIN give each row of QUERY.\n";
+  h += "\nOptions:\n";
+  append_option_help(h, options_of(c));
+  append_help_option(h);
+  return h + "\n" + table_help;
+}
+
+std::string classification_commands_overview()
+{
+  std::string h = "Training-set commands (TRAIN, QUERY: CSV or ARFF tables):\n";
+  append_help_entry(h, "edit --graph G TRAIN", "the rows kept by editing with the graph G");
+  append_help_entry(h, "clean --graph G TRAIN", "the rows kept by cleaning with the graph G");
+  append_help_entry(h, "classify TRAIN QUERY", "the k-NN label of each QUERY row");
+  return h;
 }
 
 } // namespace pg_cli

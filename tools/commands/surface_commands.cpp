@@ -10,10 +10,12 @@
 // vertices of a PLY/OFF file; the queries are point files (six numbers per line for rays). One
 // output line per query line, in the order of the input.
 
-#include "surface_commands.h"
+#include "commands/surface_commands.h"
 
+#include "cli/arguments.h"
+#include "cli/help.h"
+#include "cli/option_values.h"
 #include "cli_error.h"
-#include "command_arguments.h"
 #include "number_parsing.h"
 #include "output_writers.h"
 #include "point_reader.h"
@@ -70,14 +72,33 @@ std::string command_name(Command c)
   return "";
 }
 
-double parse_number(const std::string& option, const std::string& text, bool zero_allowed)
+// The options of each command, with their help.
+const std::vector<Option>& options_of(Command c)
 {
-  double v = 0;
-  const Parse_status st = parse_double(text, v);
-  if(st != Parse_status::ok || !std::isfinite(v) || v < 0 || (v == 0 && !zero_allowed))
-    throw Cli_error(option + " must be a " + (zero_allowed ? "non-negative" : "positive") + " number, got " +
-                    internal::quoted_token(text));
-  return v;
+  static const std::vector<Option> surface = {
+    {"--distance", nullptr, "euclidean|geodesic",
+     "how the weights measure distance (geodesic: along\nthe graph, hop-weighted; the default)"},
+    {"--kernel", nullptr, "gaussian|cubic|tricube|wendland", "the weight function (gaussian)"},
+    {"--r", nullptr, "K", "r of the r-sphere-of-influence graph (3)"},
+    {"--eta", nullptr, "E", "scale of the automatic bandwidth (3)"},
+    {"--bandwidth", nullptr, "H", "a fixed bandwidth instead of the automatic one"},
+    {"--no-boundary", nullptr, nullptr, "no boundary detection (closed clouds)"},
+  };
+  static const std::vector<Option> mesh = {
+    {"--facet-size", nullptr, "S", "the largest facet radius (default: 2 times the\nmedian spacing)"},
+    {"--facet-distance", nullptr, "D", "the largest distance of a facet to the surface\n(default: 1/2 the median spacing)"},
+  };
+  static const std::vector<Option> output = {{"--output", "-o", "FILE", "write to FILE instead of standard output"}};
+  static const std::vector<Option> mesh_output = {{"--output", "-o", "FILE", "the mesh file, .off or .ply (required)"}};
+  static const std::vector<Option> quiet = {{"--quiet", "-q", nullptr, "no progress or summary on stderr"}};
+  static const auto joined = [](std::vector<std::vector<Option>> parts) {
+    std::vector<Option> all;
+    for(const auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+    return all;
+  };
+  static const std::vector<Option> queries = joined({surface, output, quiet}),
+                                   meshing = joined({surface, mesh, mesh_output, quiet});
+  return c == Command::mesh ? meshing : queries;
 }
 
 Surface_command_options parse_arguments(int argc, char** argv)
@@ -86,32 +107,30 @@ Surface_command_options parse_arguments(int argc, char** argv)
   for(const auto& [name, command] : command_names)
     if(std::string_view(argv[1]) == name) o.command = command;
   const std::string cmd = command_name(o.command);
-  o.inputs = parse_command_arguments(argc, argv, [&](const std::string& a, const auto& value) {
+  o.inputs = parse_options(argc, argv, 2, options_of(o.command), Option_syntax::separate, cmd,
+                           [&](const Option& option, const std::string& v) {
+    const std::string a = option.name;
     if(a == "--distance") {
-      const std::string v = value();
       if(v == "euclidean") o.surface.distance = PG::Surface_distance::euclidean;
       else if(v == "geodesic") o.surface.distance = PG::Surface_distance::geodesic;
       else throw Cli_error("--distance must be euclidean or geodesic, got " + internal::quoted_token(v));
     } else if(a == "--kernel") {
-      const std::string v = value();
       if(v == "gaussian") o.surface.kernel = PG::Surface_kernel::gaussian;
       else if(v == "cubic") o.surface.kernel = PG::Surface_kernel::cubic;
       else if(v == "tricube") o.surface.kernel = PG::Surface_kernel::tricube;
       else if(v == "wendland") o.surface.kernel = PG::Surface_kernel::wendland;
       else throw Cli_error("--kernel must be gaussian, cubic, tricube or wendland, got " + internal::quoted_token(v));
     } else if(a == "--r") {
-      const std::string v = value();
-      const double r = parse_number("--r", v, false);
+      const double r = parse_nonnegative("--r", v, false);
       if(r != std::floor(r) || r > 1e6) throw Cli_error("--r must be an integer >= 1, got " + internal::quoted_token(v));
       o.surface.r = std::size_t(r);
-    } else if(a == "--eta") o.surface.eta = parse_number("--eta", value(), false);
-    else if(a == "--bandwidth") o.surface.bandwidth = parse_number("--bandwidth", value(), false);
+    } else if(a == "--eta") o.surface.eta = parse_nonnegative("--eta", v, false);
+    else if(a == "--bandwidth") o.surface.bandwidth = parse_nonnegative("--bandwidth", v, false);
     else if(a == "--no-boundary") o.surface.detect_boundary = false;
-    else if(a == "--facet-size" && o.command == Command::mesh) o.meshing.facet_size = parse_number(a, value(), false);
-    else if(a == "--facet-distance" && o.command == Command::mesh) o.meshing.facet_distance = parse_number(a, value(), false);
-    else if(a == "-o" || a == "--output") o.output = value();
-    else if(a == "--quiet" || a == "-q") o.quiet = true;
-    else throw Cli_error("unknown option " + internal::quoted_token(a) + " for " + cmd + " (see --help)");
+    else if(a == "--facet-size") o.meshing.facet_size = parse_nonnegative(a, v, false);
+    else if(a == "--facet-distance") o.meshing.facet_distance = parse_nonnegative(a, v, false);
+    else if(a == "--output") o.output = v;
+    else if(a == "--quiet") o.quiet = true;
   });
   const std::size_t wanted = o.command == Command::mesh ? 1 : 2;
   if(o.inputs.size() != wanted)
@@ -274,34 +293,51 @@ int run_surface_command(int argc, char** argv)
   return o.command == Command::mesh ? run_mesh(o, *surface, progress) : run_queries(o, *surface, progress);
 }
 
-void print_surface_help(std::FILE* out)
+const char* const cloud_help =
+  "CLOUD: x y z per line, or x y z nx ny nz with oriented normals, or the vertices\n"
+  "of a PLY or OFF file. The surface is the zero set of f(x) = n(x).(a(x) - x),\n"
+  "weights over the cloud's r-sphere-of-influence graph.\n";
+
+std::string surface_command_help(std::string_view name)
 {
-  std::fputs("\n"
-             "Point-cloud surface commands (CLOUD: x y z per line, or x y z nx ny nz with\n"
-             "oriented normals, or a PLY/OFF file's vertices; the surface is the zero set of\n"
-             "f(x) = n(x).(a(x) - x), weights over the cloud's r-sphere-of-influence graph):\n"
-             "  evaluate CLOUD QUERIES    prints f at each query point (x y z per line)\n"
-             "  project CLOUD QUERIES     prints each query projected onto the surface, 'x y z',\n"
-             "                            or 'nan nan nan' where that fails or falls outside a\n"
-             "                            detected boundary\n"
-             "  intersect CLOUD RAYS      prints the first crossing of each ray (ox oy oz dx dy\n"
-             "                            dz per line) with the surface, or 'nan nan nan'\n"
-             "  mesh CLOUD -o OUT.off|OUT.ply\n"
-             "                            meshes the zero set (needs a closed cloud)\n"
-             "      --facet-size S, --facet-distance D\n"
-             "                            mesh: largest facet radius and surface distance\n"
-             "                            (default: 2 and 1/2 times the median spacing)\n"
-             "  --distance euclidean|geodesic\n"
-             "                            how the weights measure distance (geodesic: along\n"
-             "                            the graph, hop-weighted; the default)\n"
-             "  --kernel gaussian|cubic|tricube|wendland\n"
-             "                            the weight function (gaussian)\n"
-             "  --r K                     r of the r-sphere-of-influence graph (3)\n"
-             "  --eta E                   scale of the automatic bandwidth (3)\n"
-             "  --bandwidth H             a fixed bandwidth instead of the automatic one\n"
-             "  --no-boundary             no boundary detection (closed clouds)\n"
-             "  -o, --output FILE         write to FILE instead of standard output\n",
-             out);
+  Command c = Command::evaluate;
+  for(const auto& [n, command] : command_names)
+    if(name == n) c = command;
+  std::string h;
+  switch(c) {
+    case Command::evaluate:
+      h = "Usage: proximity_graph evaluate [options] CLOUD QUERIES\n\n"
+          "Prints f at each query point (x y z per line of QUERIES).\n";
+      break;
+    case Command::project:
+      h = "Usage: proximity_graph project [options] CLOUD QUERIES\n\n"
+          "Prints each query point (x y z per line) projected onto the surface, 'x y z',\n"
+          "or 'nan nan nan' where that fails or falls outside a detected boundary.\n";
+      break;
+    case Command::intersect:
+      h = "Usage: proximity_graph intersect [options] CLOUD RAYS\n\n"
+          "Prints the first crossing of each ray (ox oy oz dx dy dz per line) with the\n"
+          "surface, or 'nan nan nan'.\n";
+      break;
+    case Command::mesh:
+      h = "Usage: proximity_graph mesh [options] CLOUD -o OUT.off|OUT.ply\n\n"
+          "Meshes the zero set (the cloud must be closed).\n";
+      break;
+  }
+  h += "\n" + std::string(cloud_help) + "\nOptions:\n";
+  append_option_help(h, options_of(c));
+  append_help_option(h);
+  return h;
+}
+
+std::string surface_commands_overview()
+{
+  std::string h = "Point-cloud surface commands (CLOUD: x y z [nx ny nz] per line, or PLY/OFF):\n";
+  append_help_entry(h, "evaluate CLOUD QUERIES", "the function whose zero set is the surface");
+  append_help_entry(h, "project CLOUD QUERIES", "the queries projected onto the surface");
+  append_help_entry(h, "intersect CLOUD RAYS", "the first crossing of each ray with the surface");
+  append_help_entry(h, "mesh CLOUD -o FILE", "a mesh of the surface (.off or .ply)");
+  return h;
 }
 
 } // namespace pg_cli

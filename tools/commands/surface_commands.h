@@ -5,10 +5,10 @@
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-#ifndef PROXIMITY_GRAPH_TOOLS_SURFACE_COMMANDS_H
-#define PROXIMITY_GRAPH_TOOLS_SURFACE_COMMANDS_H
+#ifndef PROXIMITY_GRAPH_TOOLS_COMMANDS_SURFACE_COMMANDS_H
+#define PROXIMITY_GRAPH_TOOLS_COMMANDS_SURFACE_COMMANDS_H
 
-#include <cstdio>
+#include <string>
 #include <string_view>
 
 namespace pg_cli {
@@ -20,9 +20,10 @@ bool is_surface_command(std::string_view name);
 // exit status. Errors are thrown as Cli_error (or Invalid_input from the library).
 int run_surface_command(int argc, char** argv);
 
-// Appends the usage of the surface commands to the program's help.
-void print_surface_help(std::FILE* out);
+// The help of the command `name`, and the surface commands' part of the program's overview.
+std::string surface_command_help(std::string_view name);
+std::string surface_commands_overview();
 
 } // namespace pg_cli
 
-#endif // PROXIMITY_GRAPH_TOOLS_SURFACE_COMMANDS_H
+#endif // PROXIMITY_GRAPH_TOOLS_COMMANDS_SURFACE_COMMANDS_H

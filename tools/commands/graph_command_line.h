@@ -1,0 +1,172 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The command line of the graph commands, `proximity_graph GRAPH [options] INPUT`, checked against
+// the graph's entry in the library's table before any input is read.
+
+#ifndef PROXIMITY_GRAPH_TOOLS_COMMANDS_GRAPH_COMMAND_LINE_H
+#define PROXIMITY_GRAPH_TOOLS_COMMANDS_GRAPH_COMMAND_LINE_H
+
+#include "cli/arguments.h"
+#include "cli/option_values.h"
+#include "cli/suggestion.h"
+#include "cli_error.h"
+#include "commands/graph_options.h"
+#include "number_parsing.h"
+#include "point_reader.h"
+
+#include <CGAL/Proximity_graphs/graph_kinds.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace pg_cli {
+
+enum class Format { edges, ply, svg, json };
+
+struct Graph_command_line
+{
+  const PG::Graph_kind_info* graph = nullptr;
+  std::string graph_name;                 // as given: the kind's name or its alias (sig, rsig)
+  std::string input;
+  std::vector<const Option*> given;       // the graph options given, in order
+  std::string beta_text;                  // --beta and --radius are read with the coordinates' number type
+  std::string radius_text;
+  bool closed = false;
+  std::size_t r = 1;
+  bool prune = false;                     // --prune F given
+  double prune_factor = 0.0;
+  bool show_virtual = false;              // --virtual
+  bool strict = false;
+  std::size_t k = 0;
+  bool symmetric = false;
+  bool mutual = false;
+  bool exact_input = false;
+  bool reject_duplicates = false;
+  Format format = Format::edges;
+  std::string output;                     // empty: standard output
+
+  bool quiet = false;
+
+  bool has(const char* option) const
+  {
+    return std::any_of(given.begin(), given.end(), [&](const Option* o) { return std::string(o->name) == option; });
+  }
+  bool takes(unsigned parameter) const { return graph->takes(parameter); }
+};
+
+inline bool parse_format(const std::string& s, Format& f)
+{
+  if(s == "edges") f = Format::edges;
+  else if(s == "ply") f = Format::ply;
+  else if(s == "svg") f = Format::svg;
+  else if(s == "json") f = Format::json;
+  else return false;
+  return true;
+}
+
+inline const PG::Graph_kind_info& find_graph_or_throw(const std::string& name)
+{
+  const PG::Graph_kind_info* g = PG::find_graph_kind(name);
+  if(g != nullptr) return *g;
+  const std::vector<std::string> names = graph_names_in_message_order();
+  std::string msg = "unknown graph '" + name + "'";
+  const std::string* best = closest_name(name, names);
+  if(best != nullptr) throw Cli_error(msg + "; did you mean '" + *best + "'?");
+  std::string all;
+  for(const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
+  throw Cli_error(msg + " (available: " + all + ")");
+}
+
+inline Graph_command_line parse_graph_command_line(int argc, char** argv)
+{
+  Graph_command_line o;
+  std::string r_text, k_text, prune_text;
+  bool have_format = false;
+  const std::vector<std::string> positional = parse_options(
+    argc, argv, 1, graph_command_options(), Option_syntax::attached, std::string(),
+    [&](const Option& option, const std::string& value) {
+      const std::string name = option.name;
+      if(option.parameters != 0) o.given.push_back(&option);
+      if(name == "--beta") o.beta_text = value;
+      else if(name == "--r") r_text = value;
+      else if(name == "--prune") prune_text = value;
+      else if(name == "--radius") o.radius_text = value;
+      else if(name == "--k") k_text = value;
+      else if(name == "--closed") o.closed = true;
+      else if(name == "--virtual") o.show_virtual = true;
+      else if(name == "--strict") o.strict = true;
+      else if(name == "--symmetric") o.symmetric = true;
+      else if(name == "--mutual") o.mutual = true;
+      else if(name == "--exact-input") o.exact_input = true;
+      else if(name == "--quiet") o.quiet = true;
+      else if(name == "--output") o.output = value;
+      else if(name == "--duplicates") {
+        if(value == "merge") o.reject_duplicates = false;
+        else if(value == "error") o.reject_duplicates = true;
+        else throw Cli_error("invalid argument '" + value + "' for --duplicates (use merge or error)");
+      } else if(name == "--format") {
+        if(!parse_format(value, o.format))
+          throw Cli_error("invalid argument '" + value + "' for --format (use edges, ply, svg or json)");
+        have_format = true;
+      }
+    });
+
+  if(positional.empty())
+    throw Cli_error("missing GRAPH and INPUT (usage: proximity_graph GRAPH [options] INPUT; see --help)");
+  o.graph_name = positional[0];
+  o.graph = &find_graph_or_throw(o.graph_name);
+  if(positional.size() < 2) throw Cli_error("missing INPUT (a file name, or '-' for standard input)");
+  if(positional.size() > 2) throw Cli_error("unexpected argument '" + positional[2] + "' (only one INPUT is read)");
+  o.input = positional[1];
+
+  if(o.output == "-") o.output.clear();
+  if(!have_format && !o.output.empty()) {
+    if(has_extension(o.output, ".svg")) o.format = Format::svg;
+    else if(has_extension(o.output, ".json")) o.format = Format::json;
+    else if(has_extension(o.output, ".ply")) o.format = Format::ply;
+  }
+
+  // Options of other graphs, then missing required ones, then the values.
+  const PG::Graph_kind_info& g = *o.graph;
+  for(const Option& option : graph_command_options())
+    if(o.has(option.name) && !g.takes(option.parameters))
+      throw Cli_error(std::string("option '") + option.name + "' does not apply to the " + o.graph_name +
+                      " graph (it applies to " + graphs_taking(option.parameters) + ")");
+  for(unsigned bit = 1; bit != 0 && bit <= g.required; bit <<= 1) {
+    if((g.required & bit) == 0) continue;
+    const bool given = std::any_of(o.given.begin(), o.given.end(), [&](const Option* x) { return (x->parameters & bit) != 0; });
+    const Required_value* v = find_required_value(bit);
+    if(!given) throw Cli_error("the " + o.graph_name + " graph needs " + (v != nullptr ? v->requirement : "an option"));
+  }
+  if(o.symmetric && o.mutual) throw Cli_error("options '--symmetric' and '--mutual' exclude each other (choose one)");
+  if(o.has("--r")) {
+    o.r = parse_count("--r", r_text);
+    // The name of the kind is the graph with r = 1; its alias takes any r.
+    if(g.kind == PG::Graph_kind::sphere_of_influence && g.alias != nullptr && o.graph_name == g.name && o.r != 1)
+      throw Cli_error("the " + o.graph_name + " graph is the r-sphere-of-influence graph with r = 1, got --r " + r_text +
+                      "; use '" + g.alias + " --r " + r_text + "'");
+  }
+  if(o.has("--k")) o.k = parse_count("--k", k_text);
+  if(o.has("--prune")) {
+    double f;
+    const Parse_status st = parse_double(prune_text, f);
+    if(st != Parse_status::ok)
+      throw Cli_error("--prune " + internal::quoted_token(prune_text) + " " + parse_status_message(st) +
+                      " (it must be a number >= 0)");
+    if(!(f >= 0.0)) throw Cli_error("--prune must be at least 0, got " + internal::quoted_token(prune_text));
+    o.prune = true;
+    o.prune_factor = f + 0.0;   // -0 is 0
+  }
+  if(o.show_virtual && !o.prune) throw Cli_error("option '--virtual' needs --prune F (only pruning makes virtual edges)");
+  return o;
+}
+
+} // namespace pg_cli
+
+#endif // PROXIMITY_GRAPH_TOOLS_COMMANDS_GRAPH_COMMAND_LINE_H
