@@ -13,8 +13,6 @@
 #include "cli_error.h"
 #include "point_reader.h"
 
-#include <algorithm>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -27,40 +25,8 @@ inline std::string where(std::size_t line, std::size_t index)
   return "point " + std::to_string(index) + " (0-based)";
 }
 
-// The groups of exactly coincident points, as the graphs report them: each ascending, with at
-// least two members, the groups in the order of their first members.
-template <class Number>
-std::vector<std::vector<std::size_t>> duplicate_groups_of(const Raw_points<Number>& raw)
-{
-  const std::size_t n = raw.size(), d = std::size_t(raw.dimension);
-  const auto& c = raw.coordinates;
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  const auto less = [&](std::size_t a, std::size_t b) {
-    for(std::size_t k = 0; k < d; ++k) {
-      if(c[a * d + k] < c[b * d + k]) return true;
-      if(c[b * d + k] < c[a * d + k]) return false;
-    }
-    return a < b;
-  };
-  const auto equal = [&](std::size_t a, std::size_t b) {
-    for(std::size_t k = 0; k < d; ++k)
-      if(!(c[a * d + k] == c[b * d + k])) return false;
-    return true;
-  };
-  std::sort(order.begin(), order.end(), less);
-  std::vector<std::vector<std::size_t>> groups;
-  for(std::size_t i = 1; i < n; ++i) {
-    if(!equal(order[i - 1], order[i])) continue;
-    if(i == 1 || !equal(order[i - 2], order[i])) groups.push_back({order[i - 1]});
-    groups.back().push_back(order[i]);
-  }
-  std::sort(groups.begin(), groups.end());
-  return groups;
-}
-
-// Throws the error of --duplicates error when there are `groups` (see duplicate_groups_of()):
-// the duplicate of the lowest index, the point it repeats, and the totals.
+// Throws the error of --duplicates error when there are `groups` (as find_duplicate_groups()
+// returns them): the duplicate of the lowest index, the point it repeats, and the totals.
 template <class Number>
 void reject_duplicates(const std::vector<std::vector<std::size_t>>& groups, const Raw_points<Number>& raw,
                        const std::string& name)

@@ -20,6 +20,7 @@
 #include "point_reader.h"
 #include "progress.h"
 
+#include <CGAL/Proximity_graphs/duplicate_points.h>
 #include <CGAL/Proximity_graphs/graph_kinds.h>
 #include <CGAL/Proximity_graphs/k_nearest_neighbor_graph.h>
 #include <CGAL/Proximity_graphs/make_graph.h>
@@ -183,11 +184,6 @@ int run_graph(const Graph_command_line& o, Raw_points<Number>& raw, const Real_p
   const std::string name = display_name(o.input);
   const std::size_t n = raw.size();
 
-  if(o.reject_duplicates) {
-    progress.phase("checking for duplicate points");
-    reject_duplicates(duplicate_groups_of(raw), raw, name);
-  }
-
   // Coordinates as doubles for the ply and svg writers.
   std::vector<double> approx;
   const std::vector<double>* coordinates = nullptr;
@@ -209,8 +205,12 @@ int run_graph(const Graph_command_line& o, Raw_points<Number>& raw, const Real_p
     const std::string phase = is_triangulation_based(*o.graph)
                                 ? "triangulating and filtering (" + o.graph_name + " graph)"
                                 : "computing the " + o.graph_name + " graph";
-    progress.phase(phase.c_str());
     try {
+      if(o.reject_duplicates) {
+        progress.phase("checking for duplicate points");
+        reject_duplicates(PG::find_duplicate_groups(points), raw, name);
+      }
+      progress.phase(phase.c_str());
       return build_graph(points, beta.value, radius.value, o);
     } catch(const PG::Invalid_input& e) {
       // Parameters that the input cannot satisfy (--r, --k larger than the input allows).
