@@ -382,7 +382,7 @@ private:
       cloud.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
       for(int k = 0; k < 3; ++k) {
         coordinates.push_back(cloud.back()[k]);
-        if(!internal::is_finite_coordinate(coordinates.back())) throw internal::not_finite_error(cloud.size() - 1);
+        internal::check_double_range(coordinates.back(), cloud.size() - 1);
       }
     }
     const std::size_t n = cloud.size();

@@ -171,7 +171,7 @@ private:
   {
     for(int k = 0; k < d_; ++k) {
       coordinates.push_back(FT(p[k]));
-      if(!internal::is_finite_coordinate(coordinates.back())) throw internal::not_finite_error(index);
+      internal::check_double_range(coordinates.back(), index);
     }
   }
 

@@ -136,7 +136,7 @@ std::size_t read_coordinates(const PointRange& range, const PointMap& point_map,
     }
     for(int k = 0; k < dp; ++k) {
       coordinates.push_back(FT(p[k]));
-      if(!is_finite_coordinate(coordinates.back())) throw not_finite_error(i);
+      check_double_range(coordinates.back(), i);
     }
     ++i;
   }

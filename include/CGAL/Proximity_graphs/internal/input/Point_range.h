@@ -90,10 +90,24 @@ inline Invalid_input duplicate_error(std::size_t index, std::size_t earlier)
   return Invalid_input("point " + std::to_string(index) + " coincides with point " + std::to_string(earlier), index);
 }
 
+// Whether a coordinate is a finite number (an exact number always is). The Delaunay engine needs
+// no more: it decides with the kernel's predicates on the coordinates themselves.
 template <class FT>
 bool is_finite_coordinate(const FT& x)
 {
-  return std::isfinite(CGAL::to_double(x));
+  return CGAL::is_finite(x);
+}
+
+// The metric engine, the classifier and the surface bound their errors in double: a coordinate
+// must also have a finite double approximation. Checks both, with the message that fits.
+template <class FT>
+void check_double_range(const FT& x, std::size_t index)
+{
+  if(std::isfinite(CGAL::to_double(x))) return;
+  if(std::is_floating_point<FT>::value || !CGAL::is_finite(x)) throw not_finite_error(index);
+  throw Invalid_input("point " + std::to_string(index) +
+                        " has a coordinate beyond the range of double, which this construction needs",
+                      index);
 }
 
 template <class NP>
