@@ -50,7 +50,6 @@ struct Graph_command_line
   bool reject_duplicates = false;
   Format format = Format::edges;
   std::string output;                     // empty: standard output
-
   bool quiet = false;
 
   bool has(const char* option) const
@@ -142,7 +141,7 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv)
     if((g.required & bit) == 0) continue;
     const bool given = std::any_of(o.given.begin(), o.given.end(), [&](const Option* x) { return (x->parameters & bit) != 0; });
     const Required_value* v = find_required_value(bit);
-    if(!given) throw Cli_error("the " + o.graph_name + " graph needs " + (v != nullptr ? v->requirement : "an option"));
+    if(!given) throw Cli_error("the " + o.graph_name + " graph needs " + (v != nullptr ? v->requirement : options_setting(bit)));
   }
   if(o.symmetric && o.mutual) throw Cli_error("options '--symmetric' and '--mutual' exclude each other (choose one)");
   if(o.has("--r")) {

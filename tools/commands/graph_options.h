@@ -94,6 +94,15 @@ inline const std::vector<Required_value>& required_values()
   return values;
 }
 
+// "--symmetric or --mutual": the options that set a Graph_parameter bit.
+inline std::string options_setting(unsigned parameter)
+{
+  std::string names;
+  for(const Option& o : graph_command_options())
+    if((o.parameters & parameter) != 0) names += (names.empty() ? "" : " or ") + std::string(o.name);
+  return names;
+}
+
 inline const Required_value* find_required_value(unsigned parameter)
 {
   for(const Required_value& v : required_values())
