@@ -34,7 +34,8 @@ template <class PointRange, class NamedParameters = CGAL::parameters::Default_na
 std::vector<std::vector<std::size_t>> find_duplicate_groups(const PointRange& points,
                                                             const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::read_input_sites(points, np).duplicate_groups;
+  // exact comparisons only: any finite coordinate will do, also beyond the range of double
+  return internal::read_input_sites(points, np, false).duplicate_groups;
 }
 
 } // namespace Proximity_graphs

@@ -129,6 +129,7 @@ public:
     const auto cand = candidates(nullptr, &lune, false);
     typedef Kruskal_item<Local_id> Item;
     std::vector<Item> items;
+    reserve_on_huge_pages(items, cand.neighbors.size()); // at most one item per triangulation edge
     cand.for_each_edge([&](Local_id a, Local_id b, std::uint8_t f) {
       if(f != 0) return;
       std::size_t i = input_index_[a], j = input_index_[b];

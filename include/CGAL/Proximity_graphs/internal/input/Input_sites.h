@@ -118,8 +118,11 @@ Huge_page_vector<std::uint32_t> coincident_groups(const Exact_coordinates<FT>& c
 // Reads the coordinates of every point of `range` through `point_map` into `coordinates`, point
 // after point, and their dimension into `d`; checks the number of points, that every point has
 // the dimension of the first and that every coordinate is finite. Returns the number of points.
+// With `double_range`, every coordinate must also have a finite double approximation (see
+// `check_double_range()`); without, any finite number will do.
 template <class Kernel, class PointRange, class PointMap, class Vector>
-std::size_t read_coordinates(const PointRange& range, const PointMap& point_map, Vector& coordinates, int& d)
+std::size_t read_coordinates(const PointRange& range, const PointMap& point_map, Vector& coordinates, int& d,
+                             bool double_range = true)
 {
   typedef typename Vector::value_type FT;
   const std::size_t count = std::size_t(std::distance(range.begin(), range.end()));
@@ -136,7 +139,8 @@ std::size_t read_coordinates(const PointRange& range, const PointMap& point_map,
     }
     for(int k = 0; k < dp; ++k) {
       coordinates.push_back(FT(p[k]));
-      check_double_range(coordinates.back(), i);
+      if(double_range) check_double_range(coordinates.back(), i);
+      else if(!is_finite_coordinate(coordinates.back())) throw not_finite_error(i);
     }
     ++i;
   }
@@ -145,13 +149,14 @@ std::size_t read_coordinates(const PointRange& range, const PointMap& point_map,
 
 // Reads the points of a range: checks dimensions and finiteness, merges or rejects duplicates.
 template <class PointRange, class NP>
-Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(const PointRange& range, const NP& np)
+Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(const PointRange& range, const NP& np,
+                                                                               bool double_range = true)
 {
   typedef Metric_range_helper<PointRange, NP> Helper;
   typedef typename Helper::FT FT;
   Input_sites<FT> s;
   Huge_page_vector<FT> coordinates;
-  s.number_of_points = read_coordinates<typename Helper::Kernel>(range, Helper::point_map(np), coordinates, s.d);
+  s.number_of_points = read_coordinates<typename Helper::Kernel>(range, Helper::point_map(np), coordinates, s.d, double_range);
   s.exact = Exact_coordinates<FT>(s.d, std::move(coordinates));
   const Huge_page_vector<std::uint32_t> group = coincident_groups(s.exact);
 
