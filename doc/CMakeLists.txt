@@ -6,7 +6,13 @@
 # Both run doxygen with WARN_AS_ERROR = FAIL_ON_WARNINGS: any warning fails them.
 # The target is not part of ALL.
 
-find_package(Doxygen QUIET)
+find_package(Doxygen QUIET OPTIONAL_COMPONENTS dot)
+# Class diagrams need Graphviz's dot; without it Doxygen would fail on every diagram.
+if(DOXYGEN_DOT_FOUND)
+  set(PG_HAVE_DOT YES)
+else()
+  set(PG_HAVE_DOT NO)
+endif()
 if(NOT DOXYGEN_FOUND)
   message(STATUS "Doxygen not found: the 'doc' target and the documentation test are not available")
   return()

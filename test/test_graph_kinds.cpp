@@ -114,6 +114,14 @@ TEST_CASE("make_graph() builds what each graph's own function builds", "[api][gr
   const auto named_direct = PG::make_r_sphere_of_influence_graph(p, 2, PG::parameters::prune_factor(3.0));
   CHECK(named.edges == named_direct.edges);
   CHECK(named.is_virtual == named_direct.is_virtual);
+  CHECK(named.prune_threshold == named_direct.prune_threshold);
+  CHECK(named.prune_threshold != pruned.prune_threshold);
+  // the neighbourhood too: the closed Gabriel graph of the grid has fewer edges than the open one
+  a.neighborhood = PG::Neighborhood::open;
+  const Edges by_name = edges_of(
+    PG::make_graph(PG::Graph_kind::gabriel, p, a, PG::parameters::neighborhood(PG::Neighborhood::closed)));
+  CHECK(by_name == PG::make_gabriel_graph(p, PG::parameters::neighborhood(PG::Neighborhood::closed)).edges);
+  CHECK(by_name != PG::make_gabriel_graph(p).edges);
   CHECK(named.edges != pruned.edges); // the grid's ties: closed and strict tests differ here
 
   CHECK_THROWS_AS(PG::make_graph(PG::Graph_kind::unit_disk, p, PG::Graph_arguments<double>()), PG::Invalid_input);
@@ -137,6 +145,37 @@ TEST_CASE("training graphs: every cleaning kind, the others refused, named param
     const std::size_t a = 2 * 5 + 3, b = 30; // (2, 3) and its copy
     CHECK(std::count(nb.neighbors[a].begin(), nb.neighbors[a].end(), b) == 1);
     CHECK(std::count(nb.neighbors[b].begin(), nb.neighbors[b].end(), a) == 1);
+    std::vector<std::size_t> others_a, others_b;
+    for(std::size_t j : nb.neighbors[a]) if(j != b) others_a.push_back(j);
+    for(std::size_t j : nb.neighbors[b]) if(j != a) others_b.push_back(j);
+    CHECK(others_a == others_b);
+    CHECK(others_a.size() >= 2);
+    // the sites' neighbours are those of the graph: j is a neighbour of a site i iff (i, j) is
+    // an edge of the graph (in either direction for the undirected ones), with every point at j
+    PG::Graph_arguments<double> args;
+    args.k = o.k;
+    args.r = o.r;
+    const Edges e = edges_of(PG::make_graph(g.kind, p, args));
+    const bool directed = g.result == PG::Graph_result::nearest_neighbor_lists;
+    // points 30 and 31 repeat points 13 and 21, the representatives of their sites
+    const auto members = [](std::size_t site) {
+      if(site == 13) return std::vector<std::size_t>{13, 30};
+      if(site == 21) return std::vector<std::size_t>{21, 31};
+      return std::vector<std::size_t>{site};
+    };
+    for(std::size_t i : {std::size_t(0), std::size_t(7), std::size_t(29), std::size_t(32)}) {
+      std::vector<std::size_t> expected;
+      for(const PG::Edge& x : e) {
+        std::size_t other = p.size();
+        if(x.first == i) other = x.second;
+        else if(!directed && x.second == i) other = x.first;
+        if(other == p.size()) continue;
+        for(std::size_t m : members(other)) expected.push_back(m);
+      }
+      std::sort(expected.begin(), expected.end());
+      expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+      CHECK(nb.neighbors[i] == expected);
+    }
   }
   // The Gabriel graph of a grid differs under the two policies; an explicit named parameter wins
   // over the option struct.

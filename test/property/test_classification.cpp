@@ -176,9 +176,8 @@ CO::Neighbors oracle_neighbors(const Arrays<D>& all, const std::vector<std::size
 
 std::string graph_name(const PG::Training_graph_options& o)
 {
-  static const char* names[] = {"delaunay", "gabriel", "rng", "rsig", "knn", "ncn"};
   std::ostringstream os;
-  os << names[int(o.graph)] << (o.neighborhood == PG::Neighborhood::closed ? "-closed" : "") << " r=" << o.r
+  os << PG::graph_kind_info(o.graph).name << (o.neighborhood == PG::Neighborhood::closed ? "-closed" : "") << " r=" << o.r
      << " k=" << o.k;
   return os.str();
 }

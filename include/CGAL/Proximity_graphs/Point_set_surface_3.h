@@ -379,11 +379,9 @@ private:
     std::vector<double> coordinates;
     for(const Value_type& value : points) {
       const auto& p = get(point_map, value);
+      for(int k = 0; k < 3; ++k) internal::check_double_range(p.cartesian(k), cloud.size());
       cloud.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-      for(int k = 0; k < 3; ++k) {
-        coordinates.push_back(cloud.back()[k]);
-        internal::check_double_range(coordinates.back(), cloud.size() - 1);
-      }
+      for(int k = 0; k < 3; ++k) coordinates.push_back(cloud.back()[k]);
     }
     const std::size_t n = cloud.size();
     if(n == 0) throw Invalid_input("the cloud has no points");

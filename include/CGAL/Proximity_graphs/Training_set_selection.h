@@ -25,7 +25,7 @@ The proximity graph that defines the neighbours of a training sample for editing
 `Graph_kind` whose `Graph_kind_info::cleaning` is set (`delaunay`, `gabriel`,
 `relative_neighborhood`, `sphere_of_influence`, `k_nearest_neighbors`, `nearest_centroid_neighbors`).
 With `Graph_kind::delaunay` editing keeps the 1-NN decision unchanged; the k-NN and centroid
-neighbours are directed.
+neighbours are directed. The other kinds compile but are refused with `Invalid_input`.
 */
 typedef Graph_kind Training_graph;
 

@@ -88,11 +88,14 @@ struct Graph_kind_info
   unsigned parameters;
   /// the `Graph_parameter` bits that must be given
   unsigned required;
-  /// what `make_graph()` returns for it
+  /// what `make_graph()` returns for it (an `Edge_list` for the neighbour lists when
+  /// `Graph_arguments::symmetry` is set)
   Graph_result result;
-  /// whether `edit_training_set()` takes it (it keeps or shrinks the 1-NN boundary samples)
+  /// whether the command-line program's `edit` offers it: the graphs whose editing has a known
+  /// effect on the 1-NN boundary (Delaunay: unchanged; Gabriel, RNG: moved a little). The library's
+  /// `edit_training_set()` takes every kind with `cleaning`.
   bool editing;
-  /// whether `clean_training_set()` and `make_training_neighborhoods()` take it
+  /// whether `clean_training_set()`, `edit_training_set()` and `make_training_neighborhoods()` take it
   bool cleaning;
 
   /// `max_dimension` when the kind takes points of any dimension

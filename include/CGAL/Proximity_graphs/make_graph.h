@@ -46,7 +46,8 @@ struct Graph_arguments
 {
   /// open or closed neighbourhoods of the Gabriel graph, the RNG and the β-skeleton
   Neighborhood neighborhood = Neighborhood::open;
-  /// β of the β-skeleton, at least 1
+  /// β of the β-skeleton, at least 1; left at 1 it gives the Gabriel graph (the command-line
+  /// program requires it, as `Graph_kind_info::required` says)
   FT beta = FT(1);
   /// r of the r-sphere-of-influence graph, at least 1
   std::size_t r = 1;
@@ -54,9 +55,9 @@ struct Graph_arguments
   std::optional<double> prune_factor;
   /// strict radius tests (`<` instead of `<=`) in the r-sphere-of-influence and unit disk graphs
   bool strict = false;
-  /// the radius of the unit disk graph, greater than 0
+  /// the radius of the unit disk graph, greater than 0 (the default 0 is refused)
   FT radius = FT(0);
-  /// k of the neighbour lists, at least 1
+  /// k of the neighbour lists, at least 1 (the default 0 is refused)
   std::size_t k = 0;
   /// none: the neighbour lists as they are; otherwise as an undirected graph of this kind
   std::optional<Knn_graph_kind> symmetry;

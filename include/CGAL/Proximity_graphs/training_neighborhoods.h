@@ -39,7 +39,7 @@ std::vector<std::vector<std::size_t>> training_neighbors(const PointRange& range
                                                          const NP& np)
 {
   const Graph_kind_info& info = graph_kind_info(options.graph);
-  if(!info.cleaning) throw Invalid_input(std::string("the ") + info.title + " is not a training graph");
+  if(!info.cleaning) throw Invalid_input(std::string("not a training graph: ") + info.name);
   Graph_arguments<double> arguments;
   arguments.neighborhood = options.neighborhood;
   arguments.r = options.r;
@@ -98,7 +98,8 @@ and `Training_graph::nearest_centroid_neighbors`, the samples at the k sites of 
 \param points the training samples
 \param graph the graph and its parameters
 \param np the named parameters of the graph functions (`point_map`, `geom_traits`)
-\throws Invalid_input as the graph functions, for example with fewer than `r + 1` sites for the r-SIG
+\throws Invalid_input as the graph functions, for example with fewer than `r + 1` sites for the r-SIG,
+        and for a graph kind that is not a training graph (see `Training_graph`)
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class NamedParameters = CGAL::parameters::Default_named_parameters>

@@ -32,37 +32,49 @@ struct Kruskal_item
   Id a, b;
 };
 
+// The edges of `items`, in their order, that join two components: Kruskal's last step.
+template <class Id>
+std::vector<Edge> spanning_forest(const std::vector<Kruskal_item<Id>>& items, std::size_t number_of_sites)
+{
+  Union_find components(number_of_sites);
+  std::vector<Edge> tree;
+  for(const Kruskal_item<Id>& it : items)
+    if(components.unite(it.a, it.b)) tree.emplace_back(it.i, it.j);
+  return tree;
+}
+
 // Kruskal's algorithm over `items` (candidates that contain a minimum spanning tree of the
 // `number_of_sites` sites), with edges ordered by exact length, ties broken by the pair of input
 // indices: the order is total, so the tree is unique (manual, section "Euclidean Minimum Spanning
 // Tree"). The items are first sorted by their rounded lengths; runs of neighbours that
 // `may_be_reordered(w1, w2)` says rounding could have swapped are then sorted again with
-// `exact_compare(x, y)` (a `Comparison_result` of the exact lengths). An exact number type passes
-// a `may_be_reordered` that is always true, so that the whole order is exact. Returns the tree
-// edges as input-index pairs in the order found.
+// `exact_compare(x, y)` (a `Comparison_result` of the exact lengths). Without `rounded_first` (an
+// exact number type, whose rounded lengths may even be undefined) the whole order is exact and `w`
+// is not read. Returns the tree edges as input-index pairs in the order found.
 template <class Id, class MayBeReordered, class ExactCompare>
 std::vector<Edge> exact_kruskal(std::vector<Kruskal_item<Id>> items, std::size_t number_of_sites,
-                                const MayBeReordered& may_be_reordered, const ExactCompare& exact_compare)
+                                const MayBeReordered& may_be_reordered, const ExactCompare& exact_compare,
+                                bool rounded_first = true)
 {
   typedef Kruskal_item<Id> Item;
-  std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) {
-    return x.w != y.w ? x.w < y.w : std::make_pair(x.i, x.j) < std::make_pair(y.i, y.j);
-  });
   const auto exact_less = [&](const Item& x, const Item& y) {
     const Comparison_result c = exact_compare(x, y);
     return c != EQUAL ? c == SMALLER : std::make_pair(x.i, x.j) < std::make_pair(y.i, y.j);
   };
+  if(!rounded_first) {
+    std::sort(items.begin(), items.end(), exact_less);
+    return spanning_forest(items, number_of_sites);
+  }
+  std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) {
+    return x.w != y.w ? x.w < y.w : std::make_pair(x.i, x.j) < std::make_pair(y.i, y.j);
+  });
   for(std::size_t k = 0; k < items.size();) {
     std::size_t end = k + 1;
     while(end < items.size() && may_be_reordered(items[end - 1].w, items[end].w)) ++end;
     if(end - k > 1) std::sort(items.begin() + std::ptrdiff_t(k), items.begin() + std::ptrdiff_t(end), exact_less);
     k = end;
   }
-  Union_find components(number_of_sites);
-  std::vector<Edge> tree;
-  for(const Item& it : items)
-    if(components.unite(it.a, it.b)) tree.emplace_back(it.i, it.j);
-  return tree;
+  return spanning_forest(items, number_of_sites);
 }
 
 } // namespace internal

@@ -258,7 +258,7 @@ OutputIterator delaunay_graph_of_points_d(const PointRange& range, bool triangul
   typedef Metric_range_helper<PointRange, NP> Helper;
   typedef typename Helper::Kernel Kernel;
   constexpr int static_d = Static_dimension<typename Kernel::Dimension>::value;
-  const auto input = read_input_sites(range, np);
+  const auto input = read_input_sites(range, np, false); // the kernel decides; no double bounds
   if constexpr(static_d > max_delaunay_dimension) {
     // not even instantiated: the triangulation of 7 or more dimensions is refused
     check_delaunay_dimension(static_d);

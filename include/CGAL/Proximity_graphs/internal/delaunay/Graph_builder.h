@@ -144,14 +144,14 @@ public:
     // Squared lengths of D terms in double carry a relative error below (D+2)·2^-53: neighbours
     // further apart than 1e-14 relatively are in the right order for sure. Other number types
     // are ordered exactly throughout.
+    constexpr bool rounded = std::is_same<FT, double>::value && Is_filtered_kernel<GT>::value;
     const auto may_be_reordered = [](double a, double b) {
-      constexpr bool rounded = std::is_same<FT, double>::value && Is_filtered_kernel<GT>::value;
-      return !rounded || !(std::isfinite(b) && b > 1e-290 && a * (1 + 1e-14) < b * (1 - 1e-14));
+      return !(std::isfinite(b) && b > 1e-290 && a * (1 + 1e-14) < b * (1 - 1e-14));
     };
     const auto exact_compare = [&](const Item& x, const Item& y) {
       return Tools::compare_distance(gt_, points_[x.a], points_[x.b], points_[y.a], points_[y.b]);
     };
-    std::vector<Edge> tree = exact_kruskal(std::move(items), points_.size(), may_be_reordered, exact_compare);
+    std::vector<Edge> tree = exact_kruskal(std::move(items), points_.size(), may_be_reordered, exact_compare, rounded);
     std::sort(tree.begin(), tree.end());
     return tree;
   }

@@ -189,10 +189,6 @@ OutputIterator graph_of_triangulation(const Triangulation& dt, Lune_family kind,
   return out;
 }
 
-// A chain of named parameters as the package's chain type, so that package options can be added.
-template <class T, class Tag, class Base>
-Named_parameters<T, Tag, Base> extend(const CGAL::Named_function_parameters<T, Tag, Base>& np) { return np; }
-
 // `make_*()`: the graph as an `Edge_list`.
 template <class ConcurrencyTag, class PointRange, class NP>
 Edge_list edge_list_of_points(const PointRange& range, Lune_family kind,

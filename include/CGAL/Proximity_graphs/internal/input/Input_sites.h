@@ -43,7 +43,6 @@ struct Metric_range_helper : Point_range<PointRange, NP>
   static_assert(std::is_same<FT, double>::value || !std::is_floating_point<FT>::value,
                 "coordinates must be double or of an exact number type");
 
-  static int dimension(const Point& p) { return point_dimension<Kernel>(p); }
 };
 
 // The distinct points of the input: coordinates in input order of their representatives.

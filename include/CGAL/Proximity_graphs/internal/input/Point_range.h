@@ -30,6 +30,10 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
+// A chain of named parameters as the package's chain type, so that package options can be added.
+template <class T, class Tag, class Base>
+Named_parameters<T, Tag, Base> extend(const CGAL::Named_function_parameters<T, Tag, Base>& np) { return np; }
+
 // The `geom_traits` named parameter, `Default` when it is not given.
 template <class NP, class Default>
 struct Geom_traits_of
@@ -43,7 +47,7 @@ struct Geom_traits_of
 
 // The one decoding of a point range and its named parameters: the point map (default identity),
 // the point type and its kernel. `Default_traits` is what `geom_traits` defaults to; each family
-// passes its own (manual, section "Architecture").
+// passes its own (manual, section "Customization by Family").
 template <class PointRange, class NP, class DefaultTraits = void>
 struct Point_range
 {

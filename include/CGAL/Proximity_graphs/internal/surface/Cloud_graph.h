@@ -193,7 +193,8 @@ public:
         }
         items.push_back({1 - std::abs(c) + std::abs(across_v) + std::abs(across_w), v, w, std::uint32_t(v), std::uint32_t(w)});
       }
-    // plain doubles: the orientation needs a forest of small cost, not an exact one
+    // plain doubles: the orientation needs a forest of small cost, not an exact one; equal costs
+    // are ordered by the index pair
     const std::vector<Edge> forest = exact_kruskal(
       std::move(items), n, [](double, double) { return false; }, [](const Item&, const Item&) { return EQUAL; });
     std::vector<std::size_t> first(n + 1, 0), next_to(2 * forest.size());
