@@ -98,27 +98,18 @@ inline Hop_weighted_paths hop_weighted_shortest_paths(const Weighted_boost_graph
   for(std::size_t v = 0; v < n; ++v) paths.predecessor[v] = v;
   if(source >= n) return paths;
 
-  // Every vertex in dense arrays; unreached ones have `unreachable` hops.
+  // Every vertex in a dense array; an unseen one has `unreachable` hops.
   struct Store
   {
-    Hop_weighted_paths& p;
-    std::vector<char> done;
-    std::vector<internal::Hop_reach> reach;
-    const internal::Hop_reach* find(std::size_t v) const
+    std::vector<internal::Hop_record> record;
+    internal::Hop_record* find(std::size_t v)
     {
-      return p.hops[v] == Hop_weighted_paths::unreachable ? nullptr : &reach[v];
+      return record[v].reach.hops == Hop_weighted_paths::unreachable ? nullptr : &record[v];
     }
-    void set(std::size_t v, const internal::Hop_reach& r, std::size_t predecessor)
-    {
-      reach[v] = r;
-      p.length[v] = r.length;
-      p.hops[v] = r.hops;
-      p.predecessor[v] = predecessor;
-    }
-    std::size_t predecessor(std::size_t v) const { return p.predecessor[v]; }
-    bool settled(std::size_t v) const { return done[v] != 0; }
-    void settle(std::size_t v) { done[v] = 1; }
-  } store{paths, std::vector<char>(n, 0), std::vector<internal::Hop_reach>(n)};
+    internal::Hop_record* insert(std::size_t v) { return &record[v]; }
+  } store{std::vector<internal::Hop_record>(
+    n, internal::Hop_record{internal::Hop_reach{std::numeric_limits<double>::infinity(), Hop_weighted_paths::unreachable},
+                            0, false})};
   const auto weight = boost::get(boost::edge_weight, graph);
   internal::hop_weighted_dijkstra(
     source, store,
@@ -126,6 +117,13 @@ inline Hop_weighted_paths hop_weighted_shortest_paths(const Weighted_boost_graph
       for(auto [e, end] = boost::out_edges(v, graph); e != end; ++e) f(std::size_t(boost::target(*e, graph)), boost::get(weight, *e));
     },
     [&](double length) { return !(length > max_length); }, [](std::size_t, const internal::Hop_reach&) {});
+  for(std::size_t v = 0; v < n; ++v) {
+    const internal::Hop_record& r = store.record[v];
+    if(r.reach.hops == Hop_weighted_paths::unreachable) continue;
+    paths.length[v] = r.reach.length;
+    paths.hops[v] = r.reach.hops;
+    paths.predecessor[v] = r.predecessor;
+  }
   return paths;
 }
 

@@ -101,31 +101,29 @@ public:
   void geodesic_neighbors(const Geodesic_source& loc, double support, const Add& add) const
   {
     typedef Hop_reach Reach;
-    // The support holds few points: the seen ones in a short list, searched linearly.
+    // The support holds few points: the seen ones in a short list, searched linearly (their
+    // numbers apart from their records, so that the search reads little memory).
     struct Store
     {
-      struct Seen
+      std::vector<std::uint32_t> vertex;
+      std::vector<Hop_record> record;
+      Store()
       {
-        std::size_t vertex, predecessor;
-        Reach reach;
-        bool settled;
-      };
-      std::vector<Seen> seen;
-      Seen* at(std::size_t v)
+        vertex.reserve(64);
+        record.reserve(64);
+      }
+      Hop_record* find(std::size_t v)
       {
-        for(Seen& s : seen)
-          if(s.vertex == v) return &s;
+        for(std::size_t k = 0; k < vertex.size(); ++k)
+          if(vertex[k] == v) return &record[k];
         return nullptr;
       }
-      const Reach* find(std::size_t v) { const Seen* s = at(v); return s ? &s->reach : nullptr; }
-      void set(std::size_t v, const Reach& r, std::size_t predecessor)
+      Hop_record* insert(std::size_t v)
       {
-        if(Seen* s = at(v)) *s = Seen{v, predecessor, r, s->settled};
-        else seen.push_back(Seen{v, predecessor, r, false});
+        vertex.push_back(std::uint32_t(v));
+        record.emplace_back();
+        return &record.back();
       }
-      std::size_t predecessor(std::size_t v) { return at(v)->predecessor; }
-      bool settled(std::size_t v) { const Seen* s = at(v); return s != nullptr && s->settled; }
-      void settle(std::size_t v) { at(v)->settled = true; }
     };
     const auto search = [&](std::size_t source, double offset, std::vector<std::pair<std::uint32_t, Reach>>& out) {
       Store store;
