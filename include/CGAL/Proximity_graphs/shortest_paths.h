@@ -85,7 +85,8 @@ is close, as many points lie in between.
 When `max_length` is finite, the search stops at paths longer than it: farther vertices are
 reported unreachable, so the cost depends only on the neighbourhood explored.
 
-\pre `source < num_vertices(graph)` and the weights are non-negative
+\pre `source < num_vertices(graph)`, the weights are non-negative, and the graph has fewer than
+     \f$ 2^{32} \f$ vertices
 */
 inline Hop_weighted_paths hop_weighted_shortest_paths(const Weighted_boost_graph& graph, std::size_t source,
                                                       double max_length = std::numeric_limits<double>::infinity())
