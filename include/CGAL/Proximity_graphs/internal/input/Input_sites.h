@@ -168,7 +168,6 @@ Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(c
       representatives.push_back(j);
       continue;
     }
-    if(policy == Duplicates_policy::reject) throw duplicate_error(j, group[j]);
     if(slot.empty()) slot.assign(s.number_of_points, 0);
     std::uint32_t& g = slot[group[j]];
     if(g == 0) {
@@ -178,6 +177,7 @@ Input_sites<typename Metric_range_helper<PointRange, NP>::FT> read_input_sites(c
     s.duplicate_groups[g - 1].push_back(j);
   }
   std::sort(s.duplicate_groups.begin(), s.duplicate_groups.end()); // by lowest member
+  if(policy == Duplicates_policy::reject) reject_duplicate_groups(s.duplicate_groups);
   s.input_index = std::move(representatives);
   return s;
 }

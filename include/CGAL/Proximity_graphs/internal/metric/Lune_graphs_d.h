@@ -16,7 +16,6 @@
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/metric/Relative_sites.h>
 #include <CGAL/Proximity_graphs/internal/algorithms/Exact_kruskal.h>
-#include <CGAL/Proximity_graphs/internal/algorithms/Union_find.h>
 #include <CGAL/Proximity_graphs/internal/platform/parallel.h>
 
 #include <CGAL/enum.h>

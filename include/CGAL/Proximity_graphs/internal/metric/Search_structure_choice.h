@@ -8,39 +8,23 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_METRIC_SEARCH_STRUCTURE_CHOICE_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_METRIC_SEARCH_STRUCTURE_CHOICE_H
 
-#include <CGAL/Proximity_graphs/Duplicates_policy.h>
-#include <CGAL/Proximity_graphs/Edge_list.h>
 #include <CGAL/Proximity_graphs/Influence_graph.h>
-#include <CGAL/Proximity_graphs/Invalid_input.h>
-#include <CGAL/Proximity_graphs/edge_pruning.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 #include <CGAL/Proximity_graphs/internal/arithmetic/Approximate_frame.h>
-#include <CGAL/Proximity_graphs/internal/algorithms/Edge_sorting.h>
-#include <CGAL/Proximity_graphs/internal/arithmetic/Exact_coordinates.h>
 #include <CGAL/Proximity_graphs/internal/platform/Memory_hints.h>
 #include <CGAL/Proximity_graphs/internal/metric/Influence_builder.h>
 #include <CGAL/Proximity_graphs/internal/input/Duplicate_groups.h>
 #include <CGAL/Proximity_graphs/internal/input/Input_sites.h>
-#include <CGAL/Proximity_graphs/internal/input/Point_range.h>
 
-#include <CGAL/Kernel_traits.h>
-#include <CGAL/iterator.h>
 #include <CGAL/number_utils.h>
-#include <CGAL/property_map.h>
-#include <CGAL/tags.h>
-#include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <iterator>
 #include <limits>
 #include <memory>
 #include <numeric>
-#include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
