@@ -75,6 +75,16 @@ set(PROXIMITY_GRAPH_CLI_TEST_CASES
   surface_mesh
   bad_surface_input)
 
+# The cases of the files cases_*.sh (one per subject), found by their function names.
+file(GLOB PROXIMITY_GRAPH_CLI_CASE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases_*.sh)
+foreach(cases_file IN LISTS PROXIMITY_GRAPH_CLI_CASE_FILES)
+  file(STRINGS ${cases_file} case_lines REGEX "^case_[A-Za-z0-9_]+\\(\\)")
+  foreach(line IN LISTS case_lines)
+    string(REGEX REPLACE "^case_([A-Za-z0-9_]+)\\(\\).*" "\\1" case_name "${line}")
+    list(APPEND PROXIMITY_GRAPH_CLI_TEST_CASES ${case_name})
+  endforeach()
+endforeach()
+
 foreach(case IN LISTS PROXIMITY_GRAPH_CLI_TEST_CASES)
   add_test(NAME cli.${case}
            COMMAND ${PROXIMITY_GRAPHS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_tests.sh

@@ -41,6 +41,7 @@ find_python() {
   [ -n "$PYTHON" ]
 }
 
+CASES_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/pg_cli_test.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK" || exit 2
@@ -1300,6 +1301,14 @@ case_bad_surface_input() {
   run project sphere.xyz missing.xyz
   expect_error "proximity_graph:" "missing.xyz"
 }
+
+# ---------------------------------------------------------------------------------------------
+# More cases, grouped by subject, in the files cases_*.sh beside this one; they use the helpers
+# above.
+
+for cases_file in "$CASES_DIR"/cases_*.sh; do
+  [ -f "$cases_file" ] && source "$cases_file"
+done
 
 # ---------------------------------------------------------------------------------------------
 
