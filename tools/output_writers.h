@@ -5,27 +5,20 @@
 //
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Output of the proximity_graph command-line program: a buffered writer, an output file that
-// appears only once it is complete (written to a temporary file in the same directory and then
-// renamed), and the edges / JSON / PLY / SVG formats.
+// The output formats of the graph commands of the proximity_graph program: edges, JSON, PLY and
+// SVG. They write through the buffered writer, to standard output or an Output_file.
 
 #ifndef PROXIMITY_GRAPH_TOOLS_OUTPUT_WRITERS_H
 #define PROXIMITY_GRAPH_TOOLS_OUTPUT_WRITERS_H
 
+#include "buffered_writer.h"
 #include "cli_error.h"
+#include "output_file.h"
 #include "progress.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -33,255 +26,6 @@
 #include <vector>
 
 namespace pg_cli {
-
-// ---------------------------------------------------------------------------------------------
-// Buffered writer on a file descriptor.
-class Writer
-{
-public:
-  Writer(int fd, std::string name) : fd_(fd), name_(std::move(name)) { buffer_.resize(1u << 20); }
-  ~Writer() = default;
-  Writer(const Writer&) = delete;
-  Writer& operator=(const Writer&) = delete;
-
-  Writer& operator<<(std::string_view s)
-  {
-    if(s.size() > buffer_.size() - used_) {
-      flush();
-      if(s.size() > buffer_.size()) {
-        write_all(s.data(), s.size());
-        return *this;
-      }
-    }
-    std::memcpy(&buffer_[used_], s.data(), s.size());
-    used_ += s.size();
-    return *this;
-  }
-
-  Writer& operator<<(char c)
-  {
-    if(used_ == buffer_.size())
-      flush();
-    buffer_[used_++] = c;
-    return *this;
-  }
-
-  Writer& operator<<(std::size_t v)
-  {
-    reserve(24);
-    auto r = std::to_chars(&buffer_[used_], &buffer_[used_] + 24, v);
-    used_ = std::size_t(r.ptr - buffer_.data());
-    return *this;
-  }
-
-  Writer& operator<<(int v)
-  {
-    reserve(24);
-    auto r = std::to_chars(&buffer_[used_], &buffer_[used_] + 24, v);
-    used_ = std::size_t(r.ptr - buffer_.data());
-    return *this;
-  }
-
-  // Shortest representation that reads back as the same double.
-  Writer& operator<<(double v)
-  {
-    reserve(32);
-    if(v == 0.0) v = 0.0;   // no "-0"
-    auto r = std::to_chars(&buffer_[used_], &buffer_[used_] + 32, v);
-    used_ = std::size_t(r.ptr - buffer_.data());
-    return *this;
-  }
-
-  // Fixed notation with `digits` digits after the point (SVG coordinates).
-  void fixed(double v, int digits)
-  {
-    reserve(64);
-    if(std::fabs(v) < 0.5 * std::pow(10.0, -digits)) v = 0.0;
-    auto r = std::to_chars(&buffer_[used_], &buffer_[used_] + 64, v, std::chars_format::fixed, digits);
-    if(r.ec != std::errc()) {
-      *this << v;
-      return;
-    }
-    char* b = &buffer_[used_];
-    char* e = r.ptr;
-    if(digits > 0) {   // trim trailing zeros: 12.50 -> 12.5, 3.00 -> 3
-      while(e > b && e[-1] == '0') --e;
-      if(e > b && e[-1] == '.') --e;
-    }
-    used_ = std::size_t(e - buffer_.data());
-  }
-
-  void flush()
-  {
-    if(used_ > 0)
-      write_all(buffer_.data(), used_);
-    used_ = 0;
-  }
-
-private:
-  void reserve(std::size_t n)
-  {
-    if(buffer_.size() - used_ < n)
-      flush();
-  }
-
-  void write_all(const char* data, std::size_t size)
-  {
-    while(size > 0) {
-      ssize_t w = ::write(fd_, data, size);
-      if(w < 0) {
-        if(errno == EINTR)
-          continue;
-        throw Cli_error("cannot write to " + name_ + ": " + std::strerror(errno));
-      }
-      data += w;
-      size -= std::size_t(w);
-    }
-  }
-
-  int fd_;
-  std::string name_;
-  std::vector<char> buffer_;
-  std::size_t used_ = 0;
-};
-
-// ---------------------------------------------------------------------------------------------
-// Output file that is created under a temporary name in the target directory and renamed to the
-// target only when complete; on failure (exception, error exit, SIGINT/SIGTERM/SIGHUP/SIGPIPE) the
-// temporary file is removed and a previous file of the same name is left untouched.
-
-namespace internal {
-
-inline char* pending_temporary_path()
-{
-  static char path[4096] = {0};
-  return path;
-}
-
-extern "C" inline void remove_pending_temporary(int sig)
-{
-  char* p = pending_temporary_path();
-  if(p[0] != '\0')
-    ::unlink(p);
-  ::signal(sig, SIG_DFL);
-  ::raise(sig);
-}
-
-} // namespace internal
-
-class Output_file
-{
-public:
-  explicit Output_file(const std::string& target) : target_(target)
-  {
-    if(target_.size() + 16 >= 4096)
-      throw Cli_error("output file name too long: '" + target_ + "'");
-    struct stat st;
-    if(::stat(target_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      throw Cli_error("cannot write to '" + target_ + "': it is a directory");
-
-    // Temporary name in the same directory, so that rename() is atomic.
-    const std::size_t slash = target_.rfind('/');
-    const std::string dir = (slash == std::string::npos) ? std::string() : target_.substr(0, slash + 1);
-    const std::string base = (slash == std::string::npos) ? target_ : target_.substr(slash + 1);
-    std::string templ = dir + "." + base + ".tmp.XXXXXX";
-    std::vector<char> buf(templ.begin(), templ.end());
-    buf.push_back('\0');
-
-    block_signals();
-    fd_ = ::mkstemp(buf.data());
-    if(fd_ < 0) {
-      const int err = errno;
-      unblock_signals();
-      throw Cli_error("cannot create '" + target_ + "': " + std::strerror(err));
-    }
-    temporary_.assign(buf.data());
-    std::strcpy(internal::pending_temporary_path(), temporary_.c_str());
-    install_handlers();
-    unblock_signals();
-
-    // mkstemp creates the file with mode 0600; give it the usual mode of a new file.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::fchmod(fd_, 0666 & ~mask);
-  }
-
-  ~Output_file() { discard(); }
-
-  Output_file(const Output_file&) = delete;
-  Output_file& operator=(const Output_file&) = delete;
-
-  int fd() const { return fd_; }
-  std::string name() const { return "'" + target_ + "'"; }
-
-  void commit()
-  {
-    if(::close(fd_) != 0) {
-      const int err = errno;
-      fd_ = -1;
-      throw Cli_error("cannot write to '" + target_ + "': " + std::strerror(err));
-    }
-    fd_ = -1;
-    if(::rename(temporary_.c_str(), target_.c_str()) != 0)
-      throw Cli_error("cannot write to '" + target_ + "': " + std::strerror(errno));
-    block_signals();
-    internal::pending_temporary_path()[0] = '\0';
-    temporary_.clear();
-    unblock_signals();
-  }
-
-  void discard()
-  {
-    if(fd_ >= 0) {
-      ::close(fd_);
-      fd_ = -1;
-    }
-    if(!temporary_.empty()) {
-      block_signals();
-      ::unlink(temporary_.c_str());
-      internal::pending_temporary_path()[0] = '\0';
-      temporary_.clear();
-      unblock_signals();
-    }
-  }
-
-private:
-  static const int* handled_signals()
-  {
-    static const int s[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, 0};
-    return s;
-  }
-
-  void block_signals()
-  {
-    sigset_t set;
-    sigemptyset(&set);
-    for(const int* s = handled_signals(); *s != 0; ++s)
-      sigaddset(&set, *s);
-    ::sigprocmask(SIG_BLOCK, &set, &saved_mask_);
-  }
-
-  void unblock_signals() { ::sigprocmask(SIG_SETMASK, &saved_mask_, nullptr); }
-
-  static void install_handlers()
-  {
-    for(const int* s = handled_signals(); *s != 0; ++s) {
-      struct sigaction old;
-      if(::sigaction(*s, nullptr, &old) == 0 && old.sa_handler == SIG_IGN)
-        continue;   // keep signals ignored by the parent (e.g. nohup) ignored
-      struct sigaction sa;
-      std::memset(&sa, 0, sizeof(sa));
-      sa.sa_handler = internal::remove_pending_temporary;
-      sigemptyset(&sa.sa_mask);
-      ::sigaction(*s, &sa, nullptr);
-    }
-  }
-
-  std::string target_;
-  std::string temporary_;
-  int fd_ = -1;
-  sigset_t saved_mask_;
-};
 
 // ---------------------------------------------------------------------------------------------
 // The data to write.
@@ -319,27 +63,79 @@ struct Graph_output
   bool edge_is_virtual(std::size_t e) const { return is_virtual != nullptr && (*is_virtual)[e] != 0; }
 };
 
+namespace internal {
+
+// The length of the well-formed UTF-8 sequence at the start of `s` (1 to 4), or 0 when its first
+// byte does not start one (a stray continuation byte, an overlong form, a surrogate, beyond
+// U+10FFFF, or cut short).
+inline std::size_t utf8_sequence_length(std::string_view s)
+{
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+  const unsigned char c = byte(0);
+  if(c < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;   // the range of the second byte
+  if(c >= 0xC2 && c <= 0xDF) n = 2;
+  else if(c == 0xE0) { n = 3; lo = 0xA0; }
+  else if(c == 0xED) { n = 3; hi = 0x9F; }
+  else if(c >= 0xE1 && c <= 0xEF) n = 3;
+  else if(c == 0xF0) { n = 4; lo = 0x90; }
+  else if(c == 0xF4) { n = 4; hi = 0x8F; }
+  else if(c >= 0xF1 && c <= 0xF3) n = 4;
+  if(n == 0 || s.size() < n || byte(1) < lo || byte(1) > hi) return 0;
+  for(std::size_t i = 2; i < n; ++i)
+    if(byte(i) < 0x80 || byte(i) > 0xBF) return 0;
+  return n;
+}
+
+} // namespace internal
+
+// A JSON string. Text that is not UTF-8 (file names may hold any bytes) stays valid JSON and loses
+// nothing: each such byte b becomes the escape of U+DC00 + b, the convention by which Python and
+// others carry undecodable bytes of file names (os.fsencode turns it back into the byte).
 inline std::string json_string(std::string_view s)
 {
   std::string r = "\"";
-  for(unsigned char c : s) {
-    switch(c) {
-      case '"': r += "\\\""; break;
-      case '\\': r += "\\\\"; break;
-      case '\n': r += "\\n"; break;
-      case '\t': r += "\\t"; break;
-      case '\r': r += "\\r"; break;
-      default:
-        if(c < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof(b), "\\u%04x", c);
-          r += b;
-        } else {
-          r += char(c);
-        }
+  while(!s.empty()) {
+    const unsigned char c = static_cast<unsigned char>(s[0]);
+    const std::size_t n = internal::utf8_sequence_length(s);
+    char b[8];
+    if(n == 0) {
+      std::snprintf(b, sizeof(b), "\\udc%02x", c);
+      r += b;
+    } else if(n > 1) {
+      r.append(s.data(), n);
+    } else if(c == '"') r += "\\\"";
+    else if(c == '\\') r += "\\\\";
+    else if(c == '\n') r += "\\n";
+    else if(c == '\t') r += "\\t";
+    else if(c == '\r') r += "\\r";
+    else if(c < 0x20 || c == 0x7f) {
+      std::snprintf(b, sizeof(b), "\\u%04x", c);
+      r += b;
+    } else {
+      r += char(c);
     }
+    s.remove_prefix(n == 0 ? 1 : n);
   }
   return r + "\"";
+}
+
+// Text of an XML element: the markup characters escaped, and what XML 1.0 cannot hold (bytes that
+// are not UTF-8, control characters) shown as U+FFFD, so that the document stays well formed.
+inline void write_xml_text(Writer& w, std::string_view s)
+{
+  while(!s.empty()) {
+    const unsigned char c = static_cast<unsigned char>(s[0]);
+    const std::size_t n = internal::utf8_sequence_length(s);
+    if(n == 0 || (n == 1 && c < 0x20 && c != '\t' && c != '\n' && c != '\r'))
+      w << std::string_view("\xEF\xBF\xBD");
+    else if(c == '<') w << std::string_view("&lt;");
+    else if(c == '>') w << std::string_view("&gt;");
+    else if(c == '&') w << std::string_view("&amp;");
+    else w << s.substr(0, n);
+    s.remove_prefix(n == 0 ? 1 : n);
+  }
 }
 
 inline void report_progress(Progress* progress, std::size_t i, std::size_t n)
@@ -479,17 +275,20 @@ inline void write_svg(Writer& w, const Graph_output& g, Progress* progress)
     ymin = std::min(ymin, c[2 * i + 1]);
     ymax = std::max(ymax, c[2 * i + 1]);
   }
-  double wx = xmax - xmin, wy = ymax - ymin;
-  double extent = std::max(wx, wy);
-  if(!(extent > 0.0) || !std::isfinite(extent)) {   // one point, or all points equal
-    extent = 1.0;
-  }
+  // Positions are fractions of the larger side, computed from halved coordinates: the side of
+  // points spanning +-1e308 does not overflow, and one of subnormal size does not make the scale
+  // 1000 / side infinite.
+  const double half_wx = xmax * 0.5 - xmin * 0.5, half_wy = ymax * 0.5 - ymin * 0.5;
+  double half_extent = std::max(half_wx, half_wy);
+  if(!(half_extent > 0.0))   // one point, or all points equal
+    half_extent = 1.0;
   const double target = 1000.0;
-  const double scale = target / extent;
+  const auto fraction = [&](double v, double vmin) { return (v * 0.5 - vmin * 0.5) / half_extent; };
   // Degenerate (collinear) input: give the flat side some room.
   const double min_side = 0.05 * target;
-  const double draw_w = std::max(wx * scale, min_side);
-  const double draw_h = std::max(wy * scale, min_side);
+  const double drawn_w = half_wx / half_extent * target, drawn_h = half_wy / half_extent * target;
+  const double draw_w = std::max(drawn_w, min_side);
+  const double draw_h = std::max(drawn_h, min_side);
 
   // Point radius and stroke width from the typical spacing of the points in pixels: the mean
   // spacing over the drawing, and the median edge length, which is smaller in dense clusters.
@@ -500,7 +299,7 @@ inline void write_svg(Writer& w, const Graph_output& g, Progress* progress)
     const std::size_t step = std::max<std::size_t>(1, edges.size() / 4096);
     for(std::size_t i = 0; i < edges.size(); i += step) {
       const std::size_t a = edges[i].first, b = edges[i].second;
-      lengths.push_back(std::hypot(c[2 * a] - c[2 * b], c[2 * a + 1] - c[2 * b + 1]) * scale);
+      lengths.push_back(std::hypot(fraction(c[2 * a], c[2 * b]), fraction(c[2 * a + 1], c[2 * b + 1])) * target);
     }
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
     const double median = lengths[lengths.size() / 2];
@@ -512,11 +311,11 @@ inline void write_svg(Writer& w, const Graph_output& g, Progress* progress)
   const double margin = 4.0 * radius + 10.0;
   const double width = draw_w + 2.0 * margin;
   const double height = draw_h + 2.0 * margin;
-  const double ox = margin + 0.5 * (draw_w - wx * scale);
-  const double oy = margin + 0.5 * (draw_h - wy * scale);
+  const double ox = margin + 0.5 * (draw_w - drawn_w);
+  const double oy = margin + 0.5 * (draw_h - drawn_h);
 
-  auto X = [&](double x) { return ox + (x - xmin) * scale; };
-  auto Y = [&](double y) { return height - (oy + (y - ymin) * scale); };   // y up
+  auto X = [&](double x) { return ox + fraction(x, xmin) * target; };
+  auto Y = [&](double y) { return height - (oy + fraction(y, ymin) * target); };   // y up
 
   w << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"";
@@ -533,12 +332,7 @@ inline void write_svg(Writer& w, const Graph_output& g, Progress* progress)
   std::string title = g.graph + " graph of " + g.input + " (" + std::to_string(n) + " points, " +
                       std::to_string(edges.size()) + (g.directed ? " directed edges" : " edges") +
                       (n_virtual > 0 ? ", " + std::to_string(n_virtual) + " of them virtual" : std::string()) + ")";
-  for(char ch : title) {
-    if(ch == '<') w << "&lt;";
-    else if(ch == '>') w << "&gt;";
-    else if(ch == '&') w << "&amp;";
-    else w << ch;
-  }
+  write_xml_text(w, title);
   w << "</title>\n<rect x=\"0\" y=\"0\" width=\"100%\" height=\"100%\" fill=\"#fbfbf8\"/>\n";
   if(g.directed) {
     // An arrowhead 6 stroke widths long whose tip stops at the rim of the target's dot.

@@ -85,11 +85,8 @@ int main_impl(int argc, char** argv)
   }
   // The first --help, -h or --version before "--" wins over any other problem on the command line.
   for(int i = 1; i < argc && std::string_view(argv[i]) != "--"; ++i) {
-    if(is_help(argv[i])) return print_help_text(help_of(command), stdout);
-    if(std::string_view(argv[i]) == "--version") {
-      std::printf("%s %s\n", program, version);
-      return 0;
-    }
+    if(is_help(argv[i])) return print_help_text(help_of(command));
+    if(std::string_view(argv[i]) == "--version") return print_help_text(std::string(program) + " " + version + "\n");
   }
   return run_graph_command(argc, argv);
 }

@@ -107,38 +107,6 @@ inline bool starts_with_keyword(std::string_view s, const char* keyword)
   return s.size() == n || is_blank(s[n]) || s[n] == '{';
 }
 
-// The lines of a text, with their 1-based numbers; a UTF-8 byte order mark is skipped.
-class Line_cursor
-{
-public:
-  explicit Line_cursor(std::string_view text) : p_(text.data()), end_(text.data() + text.size())
-  {
-    if(text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0)
-      p_ += 3;
-  }
-
-  // The next line, without its '\n'; false at the end.
-  bool next(std::string_view& line)
-  {
-    if(p_ >= end_)
-      return false;
-    const char* eol = static_cast<const char*>(std::memchr(p_, '\n', std::size_t(end_ - p_)));
-    if(eol == nullptr)
-      eol = end_;
-    line = std::string_view(p_, std::size_t(eol - p_));
-    ++number_;
-    p_ = eol + 1;
-    return true;
-  }
-
-  std::size_t number() const { return number_; }
-
-private:
-  const char* p_;
-  const char* end_;
-  std::size_t number_ = 0;
-};
-
 inline std::string column_label(std::size_t index, const std::vector<std::string>* names)
 {
   std::string s = "column " + std::to_string(index + 1);

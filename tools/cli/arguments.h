@@ -34,7 +34,7 @@ struct Option
 enum class Option_syntax
 {
   attached,   // graph commands: also --name=VALUE and -oVALUE; a value is not empty, not an option
-  separate    // training and surface commands: a value is always the next argument
+  separate    // training and surface commands: a value is the next argument (not a long option)
 };
 
 inline const Option* find_option(const std::vector<Option>& options, const std::string& spelled)
@@ -94,9 +94,12 @@ std::vector<std::string> parse_options(int argc, char** argv, int first, const s
     } else if(!has_value) {
       if(i + 1 >= argc)
         throw Cli_error(attached ? "option '" + spelled + "' requires an argument" : spelled + " needs a value");
+      // "-o --quiet" is a forgotten value, not a file named "--quiet" (a file of that name is
+      // written as "-o ./--quiet").
       const std::string next = argv[i + 1];
-      if(attached && next.size() > 2 && next.compare(0, 2, "--") == 0)
-        throw Cli_error("option '" + spelled + "' requires an argument (found option '" + next + "')");
+      if(next.size() > 2 && next.compare(0, 2, "--") == 0)
+        throw Cli_error(attached ? "option '" + spelled + "' requires an argument (found option '" + next + "')"
+                                 : spelled + " needs a value (found the option " + internal::quoted_token(next) + ")");
       value = next;
       ++i;
     }

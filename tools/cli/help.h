@@ -10,7 +10,10 @@
 #ifndef PROXIMITY_GRAPH_TOOLS_CLI_HELP_H
 #define PROXIMITY_GRAPH_TOOLS_CLI_HELP_H
 
+#include "buffered_writer.h"
 #include "cli/arguments.h"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -76,11 +79,14 @@ inline void append_help_option(std::string& out)
   append_help_entry(out, "-h, --help", "show this help and exit");
 }
 
-// Writes a help text; the exit status of a help request.
-inline int print_help_text(const std::string& text, std::FILE* out)
+// Writes a help (or version) text on standard output: the exit status of the request, 0; a
+// failed write (a full disk, a closed pipe) throws Cli_error, whose message says so.
+inline int print_help_text(const std::string& text)
 {
-  std::fputs(text.c_str(), out);
-  return std::fflush(out) == 0 ? 0 : 2;
+  Writer w(STDOUT_FILENO, "standard output");
+  w << text;
+  w.flush();
+  return 0;
 }
 
 } // namespace pg_cli

@@ -26,6 +26,11 @@
 
 namespace pg_cli {
 
+// The largest count an option takes (--k, --r, --rounds, --label-column): the largest number of
+// points the library accepts. Bounding every count here keeps arithmetic on it (r + 1, k + 1, a
+// column index as a sentinel) from wrapping around.
+constexpr std::size_t largest_count = (std::size_t(1) << 30) - 2;
+
 // A count of the graph commands (--k, --r): decimal digits, optionally after '+', at least 1.
 inline std::size_t parse_count(const char* option, const std::string& text)
 {
@@ -42,8 +47,9 @@ inline std::size_t parse_count(const char* option, const std::string& text)
   }
   std::size_t v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  if(r.ec != std::errc() || r.ptr != t.data() + t.size())
-    throw Cli_error(std::string(option) + " " + internal::quoted_token(text) + " is too large");
+  if(r.ec != std::errc() || r.ptr != t.data() + t.size() || v > largest_count)
+    throw Cli_error(std::string(option) + " " + internal::quoted_token(text) + " is too large (at most " +
+                    std::to_string(largest_count) + ")");
   if(v == 0) throw Cli_error(std::string(option) + " must be an integer >= 1, got " + internal::quoted_token(text));
   return v;
 }
@@ -54,9 +60,13 @@ inline std::size_t parse_table_count(const std::string& option, const std::strin
 {
   std::size_t v = 0;
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if(text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || (v == 0 && !allow_zero))
+  const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if(!digits || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range) || (v == 0 && !allow_zero))
     throw Cli_error(option + " must be an integer >= " + (allow_zero ? "0" : "1") + ", got " +
                     internal::quoted_token(text));
+  if(r.ec == std::errc::result_out_of_range || v > largest_count)
+    throw Cli_error(option + " " + internal::quoted_token(text) + " is too large (at most " +
+                    std::to_string(largest_count) + ")");
   return v;
 }
 

@@ -16,6 +16,7 @@
 #include "cli/option_values.h"
 #include "cli_error.h"
 #include "number_parsing.h"
+#include "output_file.h"
 #include "table_reader.h"
 
 #include <CGAL/Epick_d.h>
@@ -240,11 +241,7 @@ void write_csv(const std::string& path, const Labelled_table& t, const std::vect
     for(std::size_t k = 0; k < t.dimension; ++k) values[k] = shortest(t.row(i)[k]);
     row_of(values, t.labels[i]);
   }
-  std::FILE* f = path == "-" ? stdout : std::fopen(path.c_str(), "wb");
-  if(f == nullptr) throw Cli_error(path, 0, "cannot be opened for writing");
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if(!(f == stdout ? std::fflush(f) == 0 && written : std::fclose(f) == 0 && written))
-    throw Cli_error(path, 0, "could not be written completely");
+  write_output(path, [&](Writer& w) { w << text; });
 }
 
 template <class Point>
@@ -312,8 +309,7 @@ int run_selection(const Training_options& o, const Labelled_table& train)
   }
   std::string text;
   for(std::size_t i : s.kept) text += std::to_string(i) + '\n';
-  if(std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
-    throw Cli_error("could not write the output");
+  write_output("-", [&](Writer& w) { w << text; });
   return 0;
 }
 
@@ -339,8 +335,7 @@ int run_classify(const Training_options& o, const Labelled_table& train, const L
     text += labels[i] + '\n';
     if(query.has_labels() && labels[i] == query.labels[i]) ++correct;
   }
-  if(std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0)
-    throw Cli_error("could not write the output");
+  write_output("-", [&](Writer& w) { w << text; });
   if(query.has_labels())
     report(o, std::to_string(k) + "-NN: " + std::to_string(correct) + " of " + std::to_string(labels.size()) +
                 " query labels agree with the query table's labels");

@@ -16,6 +16,7 @@
 #include "commands/graph_command_line.h"
 #include "commands/graph_help.h"
 #include "commands/graph_numbers.h"
+#include "mesh_file_reader.h"
 #include "output_writers.h"
 #include "point_reader.h"
 #include "progress.h"
@@ -31,7 +32,6 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -243,19 +243,14 @@ int run_graph(const Graph_command_line& o, Raw_points<Number>& raw, const Real_p
   out.parameters = json_parameters(o, beta, radius);
 
   progress.phase("writing");
-  {
-    std::unique_ptr<Output_file> file;
-    if(!o.output.empty()) file.reset(new Output_file(o.output));
-    Writer w(file ? file->fd() : STDOUT_FILENO, file ? file->name() : std::string("standard output"));
+  write_output(o.output, [&](Writer& w) {
     switch(o.format) {
       case Format::edges: write_edges(w, out, &progress); break;
       case Format::json: write_json(w, out, &progress); break;
       case Format::ply: write_ply(w, out, &progress); break;
       case Format::svg: write_svg(w, out, &progress); break;
     }
-    w.flush();
-    if(file) file->commit();
-  }
+  });
   std::string summary = std::to_string(n) + " points, " + std::to_string(result.edges.size()) +
                         (result.directed ? " directed edges" : " edges");
   if(n_virtual > 0) summary += " (" + std::to_string(n_virtual) + " virtual)";

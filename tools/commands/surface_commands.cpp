@@ -17,6 +17,7 @@
 #include "cli/option_values.h"
 #include "cli_error.h"
 #include "number_parsing.h"
+#include "mesh_file_reader.h"
 #include "output_writers.h"
 #include "point_reader.h"
 #include "progress.h"
@@ -29,12 +30,10 @@
 #include <CGAL/Proximity_graphs/mesh_point_set_surface.h>
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -189,18 +188,6 @@ std::unique_ptr<Surface> make_surface(const Surface_command_options& o, Progress
   if(d == 6)
     return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map).normal_map(normal_map));
   return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map));
-}
-
-// Writes the text made by `write(Writer&)` to -o FILE (replaced only when complete) or standard output.
-template <class Write>
-void write_output(const std::string& output, const Write& write)
-{
-  std::unique_ptr<Output_file> file;
-  if(!output.empty() && output != "-") file.reset(new Output_file(output));
-  Writer w(file ? file->fd() : STDOUT_FILENO, file ? file->name() : std::string("standard output"));
-  write(w);
-  w.flush();
-  if(file) file->commit();
 }
 
 void write_point(Writer& w, const std::optional<Point_3>& p)
