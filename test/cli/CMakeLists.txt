@@ -89,5 +89,5 @@ foreach(case IN LISTS PROXIMITY_GRAPH_CLI_TEST_CASES)
   add_test(NAME cli.${case}
            COMMAND ${PROXIMITY_GRAPHS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_tests.sh
                    $<TARGET_FILE:proximity_graph> ${CMAKE_CURRENT_SOURCE_DIR}/../../data ${case})
-  set_tests_properties(cli.${case} PROPERTIES LABELS "cli" TIMEOUT 120)
+  set_tests_properties(cli.${case} PROPERTIES LABELS "cli" TIMEOUT 120 SKIP_RETURN_CODE 77)
 endforeach()

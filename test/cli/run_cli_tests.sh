@@ -48,6 +48,14 @@ cd "$WORK" || exit 2
 
 CURRENT=""
 FAILED=0
+SKIPPED=0
+
+# skip REASON: the case cannot run here (e.g. it needs root); reported as skipped unless a check
+# of the same case failed.
+skip() {
+  echo "SKIP [$CURRENT]: $*" >&2
+  SKIPPED=1
+}
 
 fail() {
   echo "FAIL [$CURRENT]: $*" >&2
@@ -1327,5 +1335,8 @@ for c in "$@"; do
 done
 if [ "$FAILED" -ne 0 ]; then
   exit 1
+fi
+if [ "$SKIPPED" -ne 0 ]; then
+  exit 77
 fi
 echo "passed: $*"

@@ -302,14 +302,15 @@ int run_selection(const Training_options& o, const Labelled_table& train)
     method = o.graph + " cleaning" + (o.fraction_text.empty() ? "" : ", fraction " + o.fraction_text) + ", " +
              std::to_string(s.rounds) + (s.rounds == 1 ? " round" : " rounds");
   }
-  report(o, method + ": kept " + std::to_string(s.kept.size()) + " of " + std::to_string(train.rows) + " rows");
   if(!o.output_csv.empty()) {
     write_csv(o.output_csv, train, s.kept);
-    return 0;
+  } else {
+    std::string text;
+    for(std::size_t i : s.kept) text += std::to_string(i) + '\n';
+    write_output("-", [&](Writer& w) { w << text; });
   }
-  std::string text;
-  for(std::size_t i : s.kept) text += std::to_string(i) + '\n';
-  write_output("-", [&](Writer& w) { w << text; });
+  // The summary follows the output, so that a failed write is not preceded by a success note.
+  report(o, method + ": kept " + std::to_string(s.kept.size()) + " of " + std::to_string(train.rows) + " rows");
   return 0;
 }
 
