@@ -6,7 +6,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The one way the proximity_graph program writes a file named on its command line (-o FILE,
-// --output-csv FILE). What it does depends on what FILE is (README, "Reliability"):
+// --output-csv FILE). What it does depends on what FILE is (manual, section
+// "Guarantees of the Program"):
 //  - a new name, or an existing regular file: the output goes to a temporary file in the same
 //    directory, renamed over FILE only once complete, so that FILE holds either its old content
 //    or the whole new output. A replaced file keeps its mode (and its owner where the program may
