@@ -29,6 +29,7 @@
 
 #include <fcntl.h>
 #include <limits.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -37,7 +38,10 @@
 #include <cerrno>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <vector>
 
 namespace pg_cli {
@@ -46,89 +50,159 @@ namespace internal {
 
 constexpr std::size_t pending_path_capacity = PATH_MAX + 64;
 
-// The temporary file the signal handler removes; a fixed buffer, since a handler may not allocate.
+// The temporary file to remove when a signal ends the program; a fixed buffer, since a signal
+// handler may not allocate. Changed only with the signals below blocked in the main thread and
+// `pending_mutex()` held, which makes the change atomic for both ways a signal is handled.
 inline char* pending_temporary_path()
 {
   static char path[pending_path_capacity] = {0};
   return path;
 }
 
+inline std::mutex& pending_mutex()
+{
+  static std::mutex m;
+  return m;
+}
+
+// Signals sent to the process as a whole (kill, a terminal, a timer) whose default action ends
+// it. The kernel delivers such a signal to any thread that does not block it, and the threads of
+// the parallel algorithms are not ours to prepare; so they are blocked in every thread, from the
+// start of main() on (threads inherit the mask), and one thread of the program's own receives
+// them with sigwait(). The real-time signals are added at run time (their numbers are not
+// constants).
+inline std::vector<int> process_signals()
+{
+  std::vector<int> s = {SIGHUP, SIGINT, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGTERM, SIGXCPU, SIGVTALRM, SIGPROF};
+#ifdef SIGSTKFLT
+  s.push_back(SIGSTKFLT);
+#endif
+#ifdef SIGPOLL
+  s.push_back(SIGPOLL);
+#endif
+#ifdef SIGPWR
+  s.push_back(SIGPWR);
+#endif
+#ifdef SIGRTMIN
+  for(int r = SIGRTMIN; r <= SIGRTMAX; ++r)
+    s.push_back(r);
+#endif
+  return s;
+}
+
+// Signals raised in the thread that caused them: SIGPIPE and SIGXFSZ by a write (the main
+// thread's), and the faults. They keep a handler, which runs in that thread.
+inline const std::vector<int>& thread_signals()
+{
+  static const std::vector<int> s = {SIGPIPE, SIGXFSZ, SIGILL, SIGTRAP, SIGABRT, SIGBUS, SIGFPE, SIGSEGV, SIGSYS};
+  return s;
+}
+
+inline bool has_default_action(int sig)
+{
+  struct sigaction old;
+  return ::sigaction(sig, nullptr, &old) == 0 && (old.sa_flags & SA_SIGINFO) == 0 && old.sa_handler == SIG_DFL;
+}
+
+// Ends the process with `sig`'s default action, as if the signal had not been handled.
+inline void die_of(int sig)
+{
+  ::signal(sig, SIG_DFL);
+  sigset_t one;
+  sigemptyset(&one);
+  sigaddset(&one, sig);
+  ::pthread_sigmask(SIG_UNBLOCK, &one, nullptr);
+  ::raise(sig);
+  ::_exit(128 + sig);   // not reached for a signal whose default action ends the process
+}
+
 extern "C" inline void remove_pending_temporary(int sig)
 {
-  const int saved_errno = errno;
   char* p = pending_temporary_path();
   if(p[0] != '\0')
     ::unlink(p);
-  ::signal(sig, SIG_DFL);
-  ::raise(sig);   // delivered on return from the handler, with the default action
-  errno = saved_errno;
+  die_of(sig);
 }
 
-// The signals whose default action ends the process, except SIGKILL and SIGSTOP, which cannot be
-// caught. The real-time signals are added at run time (their numbers are not constants).
-inline const std::vector<int>& terminating_signals()
-{
-  static const std::vector<int> signals = [] {
-    std::vector<int> s = {SIGHUP,  SIGINT,  SIGQUIT, SIGILL,  SIGTRAP,   SIGABRT, SIGBUS,  SIGFPE,
-                          SIGUSR1, SIGSEGV, SIGUSR2, SIGPIPE, SIGALRM,   SIGTERM, SIGXCPU, SIGXFSZ,
-                          SIGVTALRM, SIGPROF, SIGSYS};
-#ifdef SIGSTKFLT
-    s.push_back(SIGSTKFLT);
-#endif
-#ifdef SIGPOLL
-    s.push_back(SIGPOLL);
-#endif
-#ifdef SIGPWR
-    s.push_back(SIGPWR);
-#endif
-#ifdef SIGRTMIN
-    for(int r = SIGRTMIN; r <= SIGRTMAX; ++r)
-      s.push_back(r);
-#endif
-    return s;
-  }();
-  return signals;
-}
-
-// Blocks the terminating signals for its lifetime, so that the pending path and the file it names
-// change together.
-class Signal_block
+// Blocks, for its lifetime, the signals handled in the main thread and holds `pending_mutex()`,
+// so that the pending path and the file it names change together for every handler.
+class Pending_change
 {
 public:
-  Signal_block()
+  Pending_change()
   {
     sigset_t set;
     sigemptyset(&set);
-    for(int s : terminating_signals())
+    for(int s : thread_signals())
       sigaddset(&set, s);
-    ::sigprocmask(SIG_BLOCK, &set, &saved_);
+    ::pthread_sigmask(SIG_BLOCK, &set, &saved_);
+    pending_mutex().lock();
   }
-  ~Signal_block() { ::sigprocmask(SIG_SETMASK, &saved_, nullptr); }
-  Signal_block(const Signal_block&) = delete;
-  Signal_block& operator=(const Signal_block&) = delete;
+  ~Pending_change()
+  {
+    pending_mutex().unlock();
+    ::pthread_sigmask(SIG_SETMASK, &saved_, nullptr);
+  }
+  Pending_change(const Pending_change&) = delete;
+  Pending_change& operator=(const Pending_change&) = delete;
 
 private:
   sigset_t saved_;
 };
 
-inline void install_cleanup_handlers()
+} // namespace internal
+
+/// Prepares the removal of an unfinished output file on every signal that ends the program by
+/// default, except SIGKILL and SIGSTOP (which cannot be caught). Call it first in main(), before
+/// any other thread exists. A signal that the program was started with ignored or handled is left
+/// as it is (e.g. SIGHUP under nohup); the others end the program as they would without this, once
+/// the temporary file is removed.
+inline void start_output_cleanup_on_signals()
 {
-  static bool installed = false;
-  if(installed)
+  static bool started = false;
+  if(started)
     return;
-  installed = true;
-  for(int s : terminating_signals()) {
-    struct sigaction old;
-    if(::sigaction(s, nullptr, &old) != 0 || old.sa_handler != SIG_DFL)
-      continue;   // keep what the parent set (e.g. nohup's ignored SIGHUP) or a sanitizer installed
+  started = true;
+  sigset_t set;
+  sigemptyset(&set);
+  bool any = false;
+  for(int s : internal::process_signals())
+    if(internal::has_default_action(s)) {
+      sigaddset(&set, s);
+      any = true;
+    }
+  if(any && ::pthread_sigmask(SIG_BLOCK, &set, nullptr) == 0) {
+    try {
+      std::thread([set] {
+        for(;;) {
+          int sig = 0;
+          if(::sigwait(&set, &sig) != 0)
+            continue;
+          {
+            std::lock_guard<std::mutex> lock(internal::pending_mutex());
+            char* p = internal::pending_temporary_path();
+            if(p[0] != '\0')
+              ::unlink(p);
+            internal::die_of(sig);   // with the lock held: no new temporary file from here on
+          }
+        }
+      }).detach();
+    } catch(const std::system_error&) {
+      ::pthread_sigmask(SIG_UNBLOCK, &set, nullptr);   // no thread: the signals act as by default
+    }
+  }
+  for(int s : internal::thread_signals()) {
+    if(!internal::has_default_action(s))
+      continue;   // keep what the parent set or a sanitizer installed
     struct sigaction sa;
     std::memset(&sa, 0, sizeof(sa));
-    sa.sa_handler = remove_pending_temporary;
+    sa.sa_handler = internal::remove_pending_temporary;
     sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
     ::sigaction(s, &sa, nullptr);
   }
 }
+
+namespace internal {
 
 inline std::string directory_of(const std::string& path)
 {
@@ -235,9 +309,9 @@ public:
       fail_with(errno);
     if(temporary_.empty())
       return;
+    internal::Pending_change change;
     if(::rename(temporary_.c_str(), final_path_.c_str()) != 0)
       fail_with(errno);
-    internal::Signal_block block;
     internal::pending_temporary_path()[0] = '\0';
     temporary_.clear();
   }
@@ -250,7 +324,7 @@ public:
       fd_ = -1;
     }
     if(!temporary_.empty()) {
-      internal::Signal_block block;
+      internal::Pending_change change;
       ::unlink(temporary_.c_str());
       internal::pending_temporary_path()[0] = '\0';
       temporary_.clear();
@@ -301,13 +375,12 @@ private:
     std::vector<char> buffer(templ.begin(), templ.end());
     buffer.push_back('\0');
     {
-      internal::Signal_block block;
+      internal::Pending_change change;
       fd_ = ::mkostemp(buffer.data(), O_CLOEXEC);
       if(fd_ < 0)
         fail_with(errno);
       temporary_.assign(buffer.data());
       std::strcpy(internal::pending_temporary_path(), temporary_.c_str());
-      internal::install_cleanup_handlers();
     }
     if(old != nullptr) {
       // Only root may give a file away; a member of the file's group may keep the group. The mode

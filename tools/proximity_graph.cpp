@@ -20,6 +20,7 @@
 #include "commands/classification_commands.h"
 #include "commands/graph_commands.h"
 #include "commands/surface_commands.h"
+#include "output_file.h"
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 
@@ -104,6 +105,8 @@ int main(int argc, char** argv)
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, -1);
 #endif
+  // Before any thread starts: the signal thread must be the only one to receive these signals.
+  start_output_cleanup_on_signals();
   try {
     return main_impl(argc, argv);
   } catch(const Cli_error& e) {
