@@ -46,6 +46,9 @@ namespace mesh_io {
 // ---------------------------------------------------------------------------------------------
 // Lines and tokens
 
+// How a line ends: with the end of the text, LF, CR alone or CRLF.
+enum class Line_end { none, lf, cr, crlf };
+
 // The lines of a text; LF, CRLF and CR alone each end one line.
 class Line_cursor
 {
@@ -67,14 +70,18 @@ public:
     while(q < end && *q != '\n' && *q != '\r')
       ++q;
     line = std::string_view(begin, std::size_t(q - begin));
-    if(q < end)
-      q += (*q == '\r' && q + 1 < end && q[1] == '\n') ? 2 : 1;
+    end_ = Line_end::none;
+    if(q < end) {
+      end_ = *q == '\n' ? Line_end::lf : (q + 1 < end && q[1] == '\n') ? Line_end::crlf : Line_end::cr;
+      q += end_ == Line_end::crlf ? 2 : 1;
+    }
     pos_ = std::size_t(q - text_.data());
     ++line_;
     return true;
   }
 
   std::size_t line() const { return line_; }       // of the line last returned, from 1
+  Line_end line_end() const { return end_; }       // of the line last returned
   std::size_t offset() const { return pos_; }      // just after the end of that line
   std::size_t remaining() const { return text_.size() - pos_; }
 
@@ -90,6 +97,7 @@ private:
   std::string_view text_;
   std::size_t pos_ = 0;
   std::size_t line_ = 0;
+  Line_end end_ = Line_end::none;
   std::size_t next_report_ = std::size_t(1) << 22;
 };
 
@@ -234,6 +242,7 @@ struct Ply_header
   Ply_format format = Ply_format::ascii;
   std::vector<Ply_element> elements;
   std::size_t vertex_element = 0;   // index in `elements`
+  std::size_t body_offset = 0;      // of the first byte after the header
 };
 
 inline std::string element_list(const Ply_header& h)
@@ -243,6 +252,16 @@ inline std::string element_list(const Ply_header& h)
     s += (s.empty() ? "" : ", ") + std::string("element ") + e.name + " " + std::to_string(e.count) +
          " on line " + std::to_string(e.line);
   return s;
+}
+
+// The names of elements and properties appear in messages as they are: a control character (a NUL
+// would cut the message short, an escape would reach the terminal) is refused here.
+inline void check_name(std::string_view n, const char* what, const std::string& name, std::size_t line)
+{
+  for(char c : n)
+    if(static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw Cli_error(name, line, std::string("the ") + what + " name " + quoted_token(n) +
+                                    " contains a control character");
 }
 
 // Reads a `property` line (tokens[0] is "property") into `element`.
@@ -268,6 +287,7 @@ inline void read_property_line(const std::vector<std::string_view>& tokens, Ply_
     if(!parse_type(tokens[1], p.type))
       throw Cli_error(name, line, "unknown PLY type " + quoted_token(tokens[1]));
   }
+  check_name(tokens[name_at], "property", name, line);
   p.name = std::string(tokens[name_at]);
   for(const Ply_property& q : element.properties)
     if(q.name == p.name)
@@ -286,6 +306,7 @@ inline Ply_element read_element_line(const std::vector<std::string_view>& tokens
 {
   if(tokens.size() != 3)
     throw Cli_error(name, line, "an element line is 'element NAME COUNT'");
+  check_name(tokens[1], "element", name, line);
   Ply_element e;
   e.name = std::string(tokens[1]);
   e.line = line;
@@ -344,6 +365,7 @@ inline Ply_header read_ply_header(Line_cursor& cursor, const std::string& name)
     throw Cli_error(name, 0, "not a PLY file: it does not start with a line 'ply'");
   if(tokens.size() != 1)
     throw Cli_error(name, cursor.line(), "unexpected text after 'ply'");
+  const Line_end magic_end = cursor.line_end();
 
   Ply_header header;
   bool format_seen = false;
@@ -378,6 +400,11 @@ inline Ply_header read_ply_header(Line_cursor& cursor, const std::string& name)
         if(v->count == 0)
           throw Cli_error(name, v->line, "no points in the input: the header announces 0 vertices");
         header.vertex_element = std::size_t(v - header.elements.begin());
+        // A header of lines ended by CR alone ends so too: an LF after the last CR is the first byte
+        // of a binary body, not the end of a CRLF.
+        header.body_offset = cursor.offset();
+        if(magic_end == Line_end::cr && cursor.line_end() == Line_end::crlf)
+          --header.body_offset;
         return header;
       }
     } else {
@@ -473,10 +500,12 @@ inline Raw_points<double> read_ply_ascii_body(const Ply_header& h, Line_cursor& 
   for(const Ply_element& e : h.elements) {
     const bool is_vertex = (&e == &v);
     for(std::uint64_t i = 0; i < e.count; ++i) {
-      if(!next_content_line(cursor, false, tokens, progress))
+      if(!next_content_line(cursor, false, tokens, progress)) {
+        const std::string many = e.name == "vertex" ? std::string("vertices") : e.name + "s";
         throw Cli_error(name, 0, "the file ends after " + std::to_string(i) + " of the " +
-                                   counted(e.count, e.name, e.name + "s") + " that the header (line " +
+                                   counted(e.count, e.name, many) + " that the header (line " +
                                    std::to_string(e.line) + ") announces");
+      }
       double xyz[3] = {0, 0, 0};
       read_ascii_record(e, i, tokens, is_vertex ? xyz : nullptr, name, cursor.line());
       if(is_vertex) {
@@ -532,6 +561,8 @@ public:
   // Reads the records of `e`; the vertices' coordinates go to `out` when it is not null.
   void read_element(const Ply_element& e, std::size_t header_line, Raw_points<double>* out, Progress* progress)
   {
+    if(e.count == 0)   // perhaps without properties: no record size to divide by
+      return;
     if(out == nullptr && !e.has_lists()) {   // fixed-size records: skipped at once
       const std::size_t record = e.min_record_bytes();
       if(e.count > (size_ - pos_) / record)
@@ -558,7 +589,7 @@ public:
   void check_end(const Ply_header& h) const
   {
     if(pos_ != size_)
-      throw Cli_error(name_, 0, std::to_string(size_ - pos_) + " bytes after the data the header announces (" +
+      throw Cli_error(name_, 0, counted(size_ - pos_, "byte", "bytes") + " after the data the header announces (" +
                                 element_list(h) + "), which ends at byte offset " + std::to_string(pos_));
   }
 
@@ -623,7 +654,7 @@ inline Raw_points<double> parse_ply(std::string_view bytes, const std::string& n
   const Ply_header header = read_ply_header(cursor, name);
   if(header.format == Ply_format::ascii)
     return read_ply_ascii_body(header, cursor, name, progress);
-  return read_ply_binary_body(header, bytes, cursor.offset(), name, progress);
+  return read_ply_binary_body(header, bytes, header.body_offset, name, progress);
 }
 
 // ---------------------------------------------------------------------------------------------
