@@ -22,7 +22,7 @@ else()
   message(STATUS "NOTICE: python3 not found; the architecture tests are skipped")
 endif()
 
-foreach(dir property cli)
+foreach(dir property cli fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

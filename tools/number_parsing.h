@@ -13,13 +13,11 @@
 #define PROXIMITY_GRAPH_TOOLS_NUMBER_PARSING_H
 
 #include <gmp.h>
-#include <mpfr.h>
 
-#include <cerrno>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <string>
 #include <string_view>
 
@@ -40,9 +38,55 @@ inline const char* parse_status_message(Parse_status s)
   return "is invalid";
 }
 
+namespace internal {
+
+inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Whether the decimal `token` (the syntax std::from_chars reads: [-]digits[.digits][(e|E)[sign]digits])
+// is at least 1 in magnitude. Tells apart the two ways std::from_chars fails with
+// result_out_of_range, overflow and underflow to zero, whose magnitudes are far from 1.
+inline bool decimal_at_least_one(std::string_view token)
+{
+  std::size_t i = (!token.empty() && token[0] == '-') ? 1 : 0;
+  const std::size_t integer_begin = i;
+  while(i < token.size() && is_digit(token[i])) ++i;
+  const std::size_t integer_end = i;
+  // The power of ten of the first non-zero digit.
+  long long order = 0;
+  bool nonzero = false;
+  for(std::size_t k = integer_begin; k < integer_end && !nonzero; ++k)
+    if(token[k] != '0') {
+      nonzero = true;
+      order = (long long)(integer_end - k) - 1;
+    }
+  if(i < token.size() && token[i] == '.') {
+    const std::size_t fraction_begin = ++i;
+    for(; i < token.size() && is_digit(token[i]); ++i)
+      if(!nonzero && token[i] != '0') {
+        nonzero = true;
+        order = -(long long)(i - fraction_begin) - 1;
+      }
+  }
+  if(!nonzero)
+    return false;
+  long long e = 0;   // saturated: only its sign matters beyond the length of a token
+  if(i < token.size() && (token[i] == 'e' || token[i] == 'E')) {
+    ++i;
+    const bool negative = i < token.size() && token[i] == '-';
+    if(i < token.size() && (token[i] == '-' || token[i] == '+')) ++i;
+    for(; i < token.size() && is_digit(token[i]); ++i)
+      e = std::min(e * 10 + (token[i] - '0'), 1000000000000000LL);
+    if(negative) e = -e;
+  }
+  return order + e >= 0;
+}
+
+} // namespace internal
+
 // Parses the whole of `token` as a double (nearest IEEE double). Accepts an optional leading '+'.
 // "nan", "inf" and "infinity" (any case) are recognised and reported as not finite; a value whose
 // magnitude rounds to infinity is out of range; values below the smallest subnormal round to zero.
+// Does not depend on the locale.
 inline Parse_status parse_double(std::string_view token, double& value)
 {
   const char* first = token.data();
@@ -56,11 +100,12 @@ inline Parse_status parse_double(std::string_view token, double& value)
     return Parse_status::not_a_number;
   auto [ptr, ec] = std::from_chars(first, last, value);
   if(ec == std::errc::result_out_of_range && ptr == last) {
-    // from_chars reports both overflow and underflow; strtod tells them apart.
-    std::string copy(first, last);
-    errno = 0;
-    value = std::strtod(copy.c_str(), nullptr);
-    return std::isfinite(value) ? Parse_status::ok : Parse_status::out_of_range;
+    // from_chars reports both overflow and underflow to zero, leaving `value` as it was. (Not
+    // strtod: it reads the decimal point of the locale.)
+    if(internal::decimal_at_least_one(std::string_view(first, std::size_t(last - first))))
+      return Parse_status::out_of_range;
+    value = *first == '-' ? -0.0 : 0.0;
+    return Parse_status::ok;
   }
   if(ec != std::errc() || ptr != last)
     return Parse_status::not_a_number;
@@ -95,15 +140,52 @@ public:
     return same;
   }
 
-  // The double nearest to the value (ties to even).
+  // The double nearest to the value (ties to even; infinite beyond the doubles, -0.0 for a negative
+  // value that rounds to zero). The quotient is rounded once, at the precision of the result: 53
+  // bits for a normal double, a multiple of 2^-1074 for a subnormal one. Rounding to 53 bits first
+  // and then to the subnormal (mpfr_set_q, then mpfr_get_d) rounds twice and can miss by one unit:
+  // 2.4703282292062328e-324, just above half the smallest subnormal, came out 0.
   double to_nearest_double() const
   {
-    mpfr_t f;
-    mpfr_init2(f, 53);
-    mpfr_set_q(f, q_, MPFR_RNDN);
-    const double d = mpfr_get_d(f, MPFR_RNDN);
-    mpfr_clear(f);
-    return d;
+    const int sign = mpq_sgn(q_);
+    if(sign == 0)
+      return 0.0;
+    mpz_t a, b, t;
+    mpz_init(a);
+    mpz_init_set(b, mpq_denref(q_));
+    mpz_init(t);
+    mpz_abs(a, mpq_numref(q_));
+    // e = floor(log2(a / b)), so that 2^e <= a / b < 2^(e + 1).
+    long e = long(mpz_sizeinbase(a, 2)) - long(mpz_sizeinbase(b, 2));
+    if(e >= 0) {
+      mpz_mul_2exp(t, b, static_cast<mp_bitcnt_t>(e));
+      if(mpz_cmp(a, t) < 0) --e;
+    } else {
+      mpz_mul_2exp(t, a, static_cast<mp_bitcnt_t>(-e));
+      if(mpz_cmp(t, b) < 0) --e;
+    }
+    double d = 0;
+    if(e > 1023) {
+      d = HUGE_VAL;   // at least 2^1024
+    } else if(e >= -1076) {   // below 2^-1075, half the smallest subnormal, it rounds to 0
+      // The weight of the last bit of the result; n = a / b / 2^s rounded to an integer, ties to even.
+      const long s = std::max(e - 52, -1074L);
+      if(s >= 0)
+        mpz_mul_2exp(b, b, static_cast<mp_bitcnt_t>(s));
+      else
+        mpz_mul_2exp(a, a, static_cast<mp_bitcnt_t>(-s));
+      mpz_fdiv_qr(a, t, a, b);   // a: the quotient, t: the remainder
+      mpz_mul_2exp(t, t, 1);
+      const int c = mpz_cmp(t, b);
+      if(c > 0 || (c == 0 && mpz_odd_p(a)))
+        mpz_add_ui(a, a, 1);
+      // a <= 2^53 is a double; the scaling is exact unless it overflows (to infinity, rightly).
+      d = std::ldexp(mpz_get_d(a), int(s));
+    }
+    mpz_clear(a);
+    mpz_clear(b);
+    mpz_clear(t);
+    return sign < 0 ? -d : d;
   }
 
   std::string to_string() const
@@ -121,8 +203,6 @@ private:
 };
 
 namespace internal {
-
-inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 inline bool iequals(std::string_view a, const char* b)
 {
@@ -156,16 +236,17 @@ inline Parse_status parse_decimal(std::string_view s, mpz_t mantissa, long& expo
   if(n_int + n_frac == 0)
     return Parse_status::not_a_number;
   long e = 0;
+  bool e_too_large = false;
   if(i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
     ++i;
     bool eneg = false;
     if(i < s.size() && (s[i] == '+' || s[i] == '-')) { eneg = (s[i] == '-'); ++i; }
     if(i == s.size() || !is_digit(s[i]))
       return Parse_status::not_a_number;
-    while(i < s.size() && is_digit(s[i])) {
-      if(e > 100000000L) return Parse_status::exponent_too_large;
-      e = e * 10 + (s[i] - '0');
-      ++i;
+    // All the digits are read even when the exponent is too large: "1e9999999999x" is no number.
+    for(; i < s.size() && is_digit(s[i]); ++i) {
+      if(e > 100000000L) e_too_large = true;
+      else e = e * 10 + (s[i] - '0');
     }
     if(eneg) e = -e;
   }
@@ -173,7 +254,7 @@ inline Parse_status parse_decimal(std::string_view s, mpz_t mantissa, long& expo
     return Parse_status::not_a_number;
   exponent10 = e - long(n_frac);
   // Cap the size of the numbers so that a stray "1e999999999" cannot exhaust memory.
-  if(exponent10 > 100000 || exponent10 < -100000)
+  if(e_too_large || exponent10 > 100000 || exponent10 < -100000)
     return Parse_status::exponent_too_large;
   if(digits.size() <= 18) {
     std::uint64_t v = 0;
@@ -207,7 +288,8 @@ inline void set_scaled(mpq_ptr q, mpz_srcptr mantissa, long exponent10)
 } // namespace internal
 
 // Parses the whole of `token` exactly: a decimal ("-12", "0.1", "2.5e-3") or a fraction of two
-// decimals ("1/3", "-2.5/7"). The result is canonical.
+// decimals ("1/3", "-2.5/7"). The result is canonical. A token that is no number is reported as
+// such even when a part of it has an exponent over the cap.
 inline Parse_status parse_rational(std::string_view token, Rational& value)
 {
   const std::size_t slash = token.find('/');
@@ -217,13 +299,16 @@ inline Parse_status parse_rational(std::string_view token, Rational& value)
   Parse_status st = internal::parse_decimal(token.substr(0, slash), m, e);
   if(st == Parse_status::ok)
     internal::set_scaled(value.get(), m, e);
-  if(st == Parse_status::ok && slash != std::string_view::npos) {
-    std::string_view den = token.substr(slash + 1);
-    if(den.empty() || den[0] == '+' || den[0] == '-')
-      st = Parse_status::not_a_number;
-    else
-      st = internal::parse_decimal(den, m, e);
-    if(st == Parse_status::ok) {
+  if(slash != std::string_view::npos && (st == Parse_status::ok || st == Parse_status::exponent_too_large)) {
+    const std::string_view den = token.substr(slash + 1);
+    Parse_status st_den = Parse_status::not_a_number;
+    if(!den.empty() && den[0] != '+' && den[0] != '-')
+      st_den = internal::parse_decimal(den, m, e);
+    if(st_den != Parse_status::ok && st_den != Parse_status::exponent_too_large) {
+      st = st_den;   // the denominator is no number
+    } else if(st != Parse_status::ok || st_den != Parse_status::ok) {
+      st = Parse_status::exponent_too_large;
+    } else {
       Rational d;
       internal::set_scaled(d.get(), m, e);
       if(mpq_sgn(d.get()) == 0)

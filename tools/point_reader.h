@@ -22,6 +22,7 @@
 #include "progress.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <string_view>
