@@ -104,12 +104,15 @@ private:
   std::size_t size_ = 0;
 };
 
+/// How a line ends: with the end of the text, LF, a lone CR or CRLF.
+enum class Line_end { none, lf, cr, crlf };
+
 /// The lines of a text with their 1-based numbers, each without its line end (LF, CRLF or CR); a
 /// UTF-8 byte order mark at the start is skipped.
 class Line_cursor
 {
 public:
-  explicit Line_cursor(std::string_view text) : p_(text.data()), end_(text.data() + text.size())
+  explicit Line_cursor(std::string_view text) : begin_(text.data()), p_(text.data()), end_(text.data() + text.size())
   {
     if(text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0)
       p_ += 3;
@@ -129,19 +132,39 @@ public:
     const char* eol = cr != nullptr ? cr : next_lf_;
     line = std::string_view(p_, std::size_t(eol - p_));
     ++number_;
-    if(eol == end_)
+    if(eol == end_) {
       p_ = end_;
-    else if(cr != nullptr && cr + 1 == next_lf_)   // CRLF: one line end
+      line_end_ = Line_end::none;
+    } else if(cr != nullptr && cr + 1 == next_lf_) {   // CRLF: one line end
       p_ = next_lf_ + 1;
-    else
+      line_end_ = Line_end::crlf;
+    } else {
       p_ = eol + 1;
+      line_end_ = cr != nullptr ? Line_end::cr : Line_end::lf;
+    }
     return true;
   }
 
+  /// The number of the line last returned, from 1.
   std::size_t number() const { return number_; }
+  /// How the line last returned ended.
+  Line_end line_end() const { return line_end_; }
 
   /// Where the next line starts (the end of the text after the last one).
   const char* position() const { return p_; }
+  /// The same as an offset from the start of the text.
+  std::size_t offset() const { return std::size_t(p_ - begin_); }
+  /// The bytes after the line last returned.
+  std::size_t remaining() const { return std::size_t(end_ - p_); }
+
+  /// Reports the fraction of the text read so far, every few megabytes.
+  void report(Progress* progress)
+  {
+    if(progress != nullptr && offset() >= next_report_) {
+      progress->fraction(double(offset()) / double(std::max<std::size_t>(std::size_t(end_ - begin_), 1)));
+      next_report_ = offset() + (std::size_t(1) << 22);
+    }
+  }
 
 private:
   const char* find(const char* from, char c) const
@@ -150,10 +173,13 @@ private:
     return f != nullptr ? static_cast<const char*>(f) : end_;
   }
 
+  const char* begin_;
   const char* p_;
   const char* end_;
   const char* next_lf_;   // the first LF at or after p_, or end_
   std::size_t number_ = 0;
+  Line_end line_end_ = Line_end::none;
+  std::size_t next_report_ = 0;
 };
 
 } // namespace pg_cli

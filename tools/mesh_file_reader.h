@@ -25,6 +25,7 @@
 #define PROXIMITY_GRAPH_TOOLS_MESH_FILE_READER_H
 
 #include "cli_error.h"
+#include "input_text.h"
 #include "number_parsing.h"
 #include "point_reader.h"
 #include "progress.h"
@@ -46,60 +47,6 @@ namespace mesh_io {
 // ---------------------------------------------------------------------------------------------
 // Lines and tokens
 
-// How a line ends: with the end of the text, LF, CR alone or CRLF.
-enum class Line_end { none, lf, cr, crlf };
-
-// The lines of a text; LF, CRLF and CR alone each end one line.
-class Line_cursor
-{
-public:
-  explicit Line_cursor(std::string_view text) : text_(text)
-  {
-    if(text_.size() >= 3 && text_.compare(0, 3, "\xEF\xBB\xBF") == 0)   // UTF-8 byte order mark
-      pos_ = 3;
-  }
-
-  // The next line, without its end; false at the end of the text.
-  bool next(std::string_view& line)
-  {
-    if(pos_ >= text_.size())
-      return false;
-    const char* const begin = text_.data() + pos_;
-    const char* const end = text_.data() + text_.size();
-    const char* q = begin;
-    while(q < end && *q != '\n' && *q != '\r')
-      ++q;
-    line = std::string_view(begin, std::size_t(q - begin));
-    end_ = Line_end::none;
-    if(q < end) {
-      end_ = *q == '\n' ? Line_end::lf : (q + 1 < end && q[1] == '\n') ? Line_end::crlf : Line_end::cr;
-      q += end_ == Line_end::crlf ? 2 : 1;
-    }
-    pos_ = std::size_t(q - text_.data());
-    ++line_;
-    return true;
-  }
-
-  std::size_t line() const { return line_; }       // of the line last returned, from 1
-  Line_end line_end() const { return end_; }       // of the line last returned
-  std::size_t offset() const { return pos_; }      // just after the end of that line
-  std::size_t remaining() const { return text_.size() - pos_; }
-
-  void report(Progress* progress)
-  {
-    if(progress != nullptr && pos_ >= next_report_) {
-      progress->fraction(double(pos_) / double(text_.size()));
-      next_report_ = pos_ + (std::size_t(1) << 22);
-    }
-  }
-
-private:
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  std::size_t line_ = 0;
-  Line_end end_ = Line_end::none;
-  std::size_t next_report_ = std::size_t(1) << 22;
-};
 
 // Splits `line` at blanks; with `comments`, '#' ends it.
 inline void split_tokens(std::string_view line, bool comments, std::vector<std::string_view>& tokens)
@@ -364,13 +311,13 @@ inline Ply_header read_ply_header(Line_cursor& cursor, const std::string& name)
   if(tokens.empty() || tokens[0] != "ply")
     throw Cli_error(name, 0, "not a PLY file: it does not start with a line 'ply'");
   if(tokens.size() != 1)
-    throw Cli_error(name, cursor.line(), "unexpected text after 'ply'");
+    throw Cli_error(name, cursor.number(), "unexpected text after 'ply'");
   const Line_end magic_end = cursor.line_end();
 
   Ply_header header;
   bool format_seen = false;
   while(cursor.next(line)) {
-    const std::size_t at = cursor.line();
+    const std::size_t at = cursor.number();
     split_tokens(line, false, tokens);
     if(tokens.empty() || tokens[0] == "comment" || tokens[0] == "obj_info")
       continue;
@@ -412,7 +359,7 @@ inline Ply_header read_ply_header(Line_cursor& cursor, const std::string& name)
                                   " (format, comment, obj_info, element, property or end_header)");
     }
   }
-  throw Cli_error(name, cursor.line(), "the file ends in the header: no end_header line");
+  throw Cli_error(name, cursor.number(), "the file ends in the header: no end_header line");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -507,15 +454,15 @@ inline Raw_points<double> read_ply_ascii_body(const Ply_header& h, Line_cursor& 
                                    std::to_string(e.line) + ") announces");
       }
       double xyz[3] = {0, 0, 0};
-      read_ascii_record(e, i, tokens, is_vertex ? xyz : nullptr, name, cursor.line());
+      read_ascii_record(e, i, tokens, is_vertex ? xyz : nullptr, name, cursor.number());
       if(is_vertex) {
         result.coordinates.insert(result.coordinates.end(), xyz, xyz + 3);
-        result.lines.push_back(cursor.line());
+        result.lines.push_back(cursor.number());
       }
     }
   }
   if(next_content_line(cursor, false, tokens, progress))
-    throw Cli_error(name, cursor.line(), "more data than the header announces (" + element_list(h) + ")");
+    throw Cli_error(name, cursor.number(), "more data than the header announces (" + element_list(h) + ")");
   return result;
 }
 
@@ -722,18 +669,18 @@ inline Off_header read_off_header(Line_cursor& cursor, const std::string& name, 
   if(!parse_off_keyword(tokens[0], h.layout))
     throw Cli_error(name, 0, "not an OFF file: it does not start with OFF (or COFF, NOFF, CNOFF, STOFF, nOFF)");
   if(h.layout.homogeneous)
-    throw Cli_error(name, cursor.line(), "4OFF files hold homogeneous 4D vertices; only 3D vertices are read");
+    throw Cli_error(name, cursor.number(), "4OFF files hold homogeneous 4D vertices; only 3D vertices are read");
   if(tokens.size() >= 2 && tokens[1] == "BINARY")
-    throw Cli_error(name, cursor.line(), "binary OFF files are not read; convert the file to ASCII OFF or to PLY");
+    throw Cli_error(name, cursor.number(), "binary OFF files are not read; convert the file to ASCII OFF or to PLY");
 
   const std::size_t needed = h.layout.dimension ? 4 : 3;   // [dimension] nv nf ne
   std::vector<std::string_view> numbers(tokens.begin() + 1, tokens.end());
-  std::vector<std::size_t> lines(numbers.size(), cursor.line());
+  std::vector<std::size_t> lines(numbers.size(), cursor.number());
   while(numbers.size() < needed) {
     if(!next_content_line(cursor, true, tokens, progress))
       throw Cli_error(name, 0, "the file ends in the header, before the vertex and face counts");
     numbers.insert(numbers.end(), tokens.begin(), tokens.end());
-    lines.resize(numbers.size(), cursor.line());
+    lines.resize(numbers.size(), cursor.number());
   }
   if(numbers.size() > needed)
     throw Cli_error(name, lines.back(), "the header has " + std::to_string(numbers.size() - needed) +
@@ -832,18 +779,18 @@ inline Raw_points<double> parse_off(std::string_view bytes, const std::string& n
   for(std::uint64_t i = 0; i < h.vertices; ++i) {
     if(!next_content_line(cursor, true, tokens, progress))
       throw ended(i, h.vertices, "vertex", "vertices");
-    read_off_vertex(h, i, tokens, result, name, cursor.line());
+    read_off_vertex(h, i, tokens, result, name, cursor.number());
   }
   for(std::uint64_t i = 0; i < h.faces; ++i) {
     if(!next_content_line(cursor, true, tokens, progress))
       throw ended(i, h.faces, "face", "faces");
-    read_off_face(h, i, tokens, name, cursor.line());
+    read_off_face(h, i, tokens, name, cursor.number());
   }
   if(next_content_line(cursor, true, tokens, progress))
-    throw Cli_error(name, cursor.line(), "the header (line " + std::to_string(h.line) + ") announces " +
+    throw Cli_error(name, cursor.number(), "the header (line " + std::to_string(h.line) + ") announces " +
                                            counted(h.vertices, "vertex", "vertices") + " and " +
                                            counted(h.faces, "face", "faces") + ", but line " +
-                                           std::to_string(cursor.line()) + " holds more data");
+                                           std::to_string(cursor.number()) + " holds more data");
   return result;
 }
 
