@@ -7,6 +7,9 @@
 // orientation of the normals on two separate spheres. Against analytic surfaces: projections onto a
 // noisy torus, the cavity of a folded sheet (geodesic against Euclidean weights), a plane whose
 // density changes 10 times (automatic against fixed bandwidth) and the radius of a detected rim.
+// Faults: a far outlier (a component of its own, no effect on the surface near the cloud), clouds
+// and neighbourhoods that fit no plane (collinear, coincident, a row at the end of an arm), tiny
+// and huge coplanar clouds, normals of any nonzero finite length and what names a bad one.
 
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
@@ -21,6 +24,7 @@
 #include <cmath>
 #include <optional>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -528,4 +532,219 @@ TEST_CASE("surface: the rim detected around a circular hole", "[surface]")
   }
   INFO("outer rim: worst error " << worst / spacing << " spacings");
   CHECK(worst < 3 * spacing); // 2.2 measured
+}
+
+namespace {
+
+// n points of a Fibonacci spiral on the unit sphere (spacing about sqrt(4 pi / n)).
+std::vector<Point_3> fibonacci_sphere(std::size_t n)
+{
+  std::vector<Point_3> p;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double z = 1 - 2 * (double(i) + 0.5) / double(n), r = std::sqrt(1 - z * z), a = 2.399963229728653 * double(i);
+    p.emplace_back(r * std::cos(a), r * std::sin(a), z);
+  }
+  return p;
+}
+
+} // namespace
+
+TEST_CASE("surface: a far outlier is a component of its own and changes nothing near the cloud", "[surface][faults]")
+{
+  // The outlier's sphere of influence reaches a cap of the sphere: its r-SIG edges to the cap
+  // would make the cap's sampling density, and so the support of every evaluation there, as
+  // large as the distance to the outlier.
+  const std::vector<Point_3> sphere = fibonacci_sphere(2000);
+  const double spacing = std::sqrt(4 * pi / 2000);
+  std::mt19937_64 g(41);
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<Point_3> queries;
+  for(int i = 0; i < 100; ++i) {
+    const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z), r = 0.95 + 0.001 * i;
+    queries.emplace_back(r * x / l, r * y / l, r * z / l);
+  }
+  for(PG::Surface_distance distance : {PG::Surface_distance::geodesic, PG::Surface_distance::euclidean}) {
+    PG::Point_set_surface_options o;
+    o.distance = distance;
+    const PG::Point_set_surface_3<> alone(sphere, o);
+    for(double far : {1e3, 1e12}) {
+      INFO("outlier at " << far << " spacings, " << (distance == PG::Surface_distance::geodesic ? "geodesic" : "Euclidean"));
+      std::vector<Point_3> cloud = sphere;
+      cloud.emplace_back(1 + far * spacing, 0.0, 0.0);
+      const PG::Point_set_surface_3<> surface(cloud, o);
+      CHECK(surface.is_isolated(2000));
+      CHECK(surface.sampling_radius(2000) == 0);
+      std::size_t same_density = 0;
+      for(std::size_t i = 0; i < 2000; ++i) {
+        CHECK_FALSE(surface.is_isolated(i));
+        same_density += surface.sampling_radius(i) == alone.sampling_radius(i);
+      }
+      CHECK(same_density == 2000);
+      for(const Point_3& q : queries) {
+        const auto a = alone.evaluate(q), b = surface.evaluate(q);
+        CHECK(b.support == a.support);
+        CHECK(b.value == Approx(a.value).margin(1e-14));
+        CHECK(b.normal * a.normal == Approx(1).epsilon(1e-12));
+      }
+      // At the outlier: its point alone, no plane, no oriented normal; no projection from there.
+      const auto at_outlier = surface.evaluate(cloud.back());
+      CHECK(at_outlier.support == 1);
+      CHECK(at_outlier.fit == PG::Surface_fit::point);
+      CHECK(std::isnan(at_outlier.value));
+      const auto from_outlier = surface.projection(Point_3(cloud.back().x() + 0.5 * far * spacing, 0, 0));
+      CHECK_FALSE(from_outlier.point);
+      CHECK(from_outlier.failure == PG::Projection_failure::no_plane);
+      // Rays near the sphere hit it where they did, and a ray that misses ends although the box now
+      // reaches the outlier.
+      const std::optional<Point_3> hit = surface.intersect(PG::Point_set_surface_3<>::Ray_3(Point_3(0, 0, 3), Point_3(0, 0, 0)));
+      REQUIRE(hit);
+      CHECK(hit->z() == Approx(1).margin(0.01));
+      CHECK_FALSE(surface.intersect(PG::Point_set_surface_3<>::Ray_3(Point_3(-3, 0.4, 1.5), Point_3(0, 0.4, 1.5))));
+    }
+  }
+}
+
+TEST_CASE("surface: a collinear cloud fits no plane anywhere", "[surface][faults]")
+{
+  std::vector<Point_3> line;
+  for(int i = 0; i < 60; ++i) line.emplace_back(0.1 * i, 0.05 * i, -0.02 * i);
+  // Near the line and away from it; away from it, the Euclidean weights reach the nearest point
+  // alone (the geodesic ones its neighbours along the line).
+  const Point_3 queries[] = {Point_3(1, 0.5, 0), Point_3(2.5, 1.25, -0.49), Point_3(0.3, 0.2, 0.5), Point_3(9, 9, 9)};
+  for(PG::Surface_distance distance : {PG::Surface_distance::geodesic, PG::Surface_distance::euclidean}) {
+    PG::Point_set_surface_options o;
+    o.distance = distance;
+    const PG::Point_set_surface_3<> surface(line, o);
+    for(const Point_3& q : queries) {
+      const bool near = &q < queries + 2 || distance == PG::Surface_distance::geodesic;
+      const PG::Surface_fit expected = near ? PG::Surface_fit::line : PG::Surface_fit::point;
+      const auto e = surface.evaluate(q);
+      CHECK(e.support >= (near ? 2 : 1));
+      CHECK(e.fit == expected);
+      CHECK(std::isnan(e.value));
+      CHECK(std::isnan(e.raw_value));
+      CHECK(std::isnan(surface(q)));
+      const auto p = surface.projection(q);
+      CHECK_FALSE(p.point);
+      CHECK(p.failure == PG::Projection_failure::no_plane);
+      CHECK(p.fit == expected);
+      CHECK_FALSE(surface.project(q));
+    }
+    CHECK_FALSE(surface.intersect(PG::Point_set_surface_3<>::Ray_3(Point_3(1, 0.5, 3), Point_3(1, 0.5, -3))));
+  }
+  // Written with six digits, the row is off its line by rounding errors: still a line.
+  std::vector<Point_3> rounded;
+  for(const Point_3& p : line) {
+    const auto six = [](double v) { return std::stod(std::to_string(v * 1.2345678)); };
+    rounded.emplace_back(six(p.x()), six(p.y()), six(p.z()));
+  }
+  CHECK(PG::Point_set_surface_3<>(rounded).evaluate(Point_3(1, 0.5, 0)).fit == PG::Surface_fit::line);
+  // Given normals orient a value but do not make a plane: no projection.
+  typedef std::pair<Point_3, CGAL::Epick::Vector_3> Point_with_normal;
+  std::vector<Point_with_normal> with_normals;
+  for(const Point_3& p : line) with_normals.push_back({p, CGAL::Epick::Vector_3(0, 0.4, 1)});
+  const PG::Point_set_surface_3<> oriented(with_normals, {},
+                                           CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+                                             .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
+  const auto e = oriented.evaluate(Point_3(1, 0.5, 0));
+  CHECK(e.fit == PG::Surface_fit::line);
+  CHECK(std::isfinite(e.value));
+  CHECK(oriented.projection(Point_3(1, 0.5, 0)).failure == PG::Projection_failure::no_plane);
+}
+
+TEST_CASE("surface: neighbourhoods that fit no plane in a coplanar cloud", "[surface][faults]")
+{
+  // A plus sign in the plane x = 0: long arms of single rows, crossing at the origin.
+  std::vector<Point_3> plus;
+  for(int i = -40; i <= 40; ++i) {
+    plus.emplace_back(0.0, 0.05 * i, 0.0);
+    if(i != 0) plus.emplace_back(0.0, 0.0, 0.05 * i);
+  }
+  PG::Point_set_surface_options o;
+  o.detect_boundary = false;
+  const PG::Point_set_surface_3<> surface(plus, o);
+  const auto centre = surface.evaluate(Point_3(0.01, 0.02, 0.02));
+  CHECK(centre.fit == PG::Surface_fit::plane);
+  CHECK(std::abs(centre.normal.x()) == Approx(1).epsilon(1e-9));
+  CHECK(std::abs(centre.value) == Approx(0.01).epsilon(1e-9));
+  const auto arm = surface.evaluate(Point_3(0.01, 1.7, 0.001));
+  CHECK(arm.fit == PG::Surface_fit::line);
+  CHECK(surface.projection(Point_3(0.01, 1.7, 0.001)).failure == PG::Projection_failure::no_plane);
+  // Coincident points count as one: many points at one place fit no plane either.
+  std::vector<Point_3> heap(12, Point_3(0, 0, 0));
+  for(const Point_3& p : {Point_3(0, 1, 0), Point_3(0, 0, 1), Point_3(0, 1, 1), Point_3(0, 2, 1)}) heap.push_back(p);
+  o.bandwidth = 0.01;
+  const PG::Point_set_surface_3<> coincident(heap, o);
+  const auto e = coincident.evaluate(Point_3(0.001, 0, 0));
+  CHECK(e.support == 12);
+  CHECK(e.fit == PG::Surface_fit::point);
+  CHECK(std::isnan(e.value));
+}
+
+TEST_CASE("surface: tiny and huge coplanar clouds are fitted as a unit one", "[surface][faults]")
+{
+  // A jittered grid in the plane x = 0; the same queries, scaled. The squares of the offsets of
+  // the cloud at 1e-200 underflow and those at 1e160 overflow, unless the surface scales them.
+  std::mt19937_64 g(42);
+  std::uniform_real_distribution<double> u(0, 0.3);
+  std::vector<Point_3> unit;
+  for(int i = 0; i < 20; ++i)
+    for(int j = 0; j < 20; ++j) unit.emplace_back(0.0, (i + u(g)) / 20, (j + u(g)) / 20);
+  const Point_3 queries[] = {Point_3(0.001, 0.5, 0.5), Point_3(-0.002, 0.25, 0.6), Point_3(0.01, 0.7, 0.3)};
+  const PG::Point_set_surface_3<> reference(unit);
+  for(double scale : {0x1p-665, 0x1p-300, 0x1p300, 0x1p532}) { // about 1e-200, 5e-91, 2e90, 1e160
+    INFO("scale " << scale);
+    std::vector<Point_3> scaled;
+    for(const Point_3& p : unit) scaled.emplace_back(p.x() * scale, p.y() * scale, p.z() * scale);
+    const PG::Point_set_surface_3<> surface(scaled);
+    for(const Point_3& q : queries) {
+      const Point_3 x(q.x() * scale, q.y() * scale, q.z() * scale);
+      const auto a = reference.evaluate(q), b = surface.evaluate(x);
+      CHECK(b.fit == PG::Surface_fit::plane);
+      CHECK(b.value == Approx(a.value * scale).epsilon(1e-12));
+      CHECK(b.sampling_radius == Approx(a.sampling_radius * scale).epsilon(1e-12));
+      CHECK(std::abs(b.normal.x()) == Approx(1).epsilon(1e-12));
+      const std::optional<Point_3> p = surface.project(x);
+      REQUIRE(p);
+      CHECK(std::abs(p->x()) <= 1e-9 * scale);
+    }
+  }
+}
+
+TEST_CASE("surface: normals of any nonzero finite length, and the point a bad one names", "[surface][faults]")
+{
+  typedef CGAL::Epick::Vector_3 Vector_3;
+  typedef std::pair<Point_3, Vector_3> Point_with_normal;
+  std::mt19937_64 g(43);
+  const std::vector<Point_3> sphere = noisy_unit_sphere(1500, 0.002, g);
+  const CGAL::First_of_pair_property_map<Point_with_normal> point_map;
+  const CGAL::Second_of_pair_property_map<Point_with_normal> normal_map;
+  const auto with_length = [&](double length) {
+    std::vector<Point_with_normal> cloud;
+    for(const Point_3& p : sphere) cloud.push_back({p, (p - CGAL::ORIGIN) * length});
+    return cloud;
+  };
+  const PG::Point_set_surface_3<> unit(with_length(1), {}, CGAL::parameters::point_map(point_map).normal_map(normal_map));
+  for(double length : {1e308, 1.5e-320, 0x1p-1074 * 3}) {
+    INFO("normals of length " << length);
+    const PG::Point_set_surface_3<> scaled(with_length(length), {}, CGAL::parameters::point_map(point_map).normal_map(normal_map));
+    for(const Point_3& q : {Point_3(0, 0, 1.05), Point_3(0.5, -0.5, 0.4), Point_3(0, 0.99, 0)})
+      CHECK(scaled(q) == Approx(unit(q)).epsilon(1e-12));
+  }
+  // Huge normals with components of different sizes, also subnormal ones.
+  std::vector<Point_with_normal> mixed = with_length(1);
+  mixed[5].second = Vector_3(1e308, -1e308, 1e-300);
+  mixed[6].second = Vector_3(4e-324, 0, 0);
+  CHECK_NOTHROW(PG::Point_set_surface_3<>(mixed, {}, CGAL::parameters::point_map(point_map).normal_map(normal_map)));
+  for(const Vector_3& bad : {Vector_3(0, 0, 0), Vector_3(std::nan(""), 0, 1), Vector_3(0, HUGE_VAL, 0)}) {
+    std::vector<Point_with_normal> cloud = with_length(1);
+    cloud[17].second = bad;
+    try {
+      PG::Point_set_surface_3<> surface(cloud, {}, CGAL::parameters::point_map(point_map).normal_map(normal_map));
+      FAIL("a bad normal was taken");
+    } catch(const PG::Invalid_input& e) {
+      CHECK(e.index() == 17);
+      CHECK(std::string(e.what()) == "the normal of the 18th point is zero or not finite");
+    }
+  }
 }

@@ -2,7 +2,9 @@
 // hole, the zero set meshed by the 3D mesh generator (closed, outward, near the true sphere, of the
 // right volume), normals given by a normal map (a bundled scan with its own normals), normals
 // propagated over a cloud with holes (the vertices of a bundled mesh with holes), and a graph
-// built beforehand. Errors of these entry points.
+// built beforehand. Errors of these entry points. Faults: open clouds are refused before meshing,
+// the bound on the number of vertices (estimated before, enforced during meshing), a far outlier
+// that leaves the mesh as it is, and ray directions of any nonzero finite length.
 
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 #include <CGAL/Proximity_graphs/mesh_point_set_surface.h>
@@ -224,4 +226,151 @@ TEST_CASE("surface: normals propagated over a cloud with holes agree with its me
   std::size_t projected = 0;
   for(std::size_t i = 0; i < cloud.size(); i += 7) projected += bool(surface.project(cloud[i]));
   CHECK(projected >= std::size_t(0.97 * double((cloud.size() + 6) / 7)));
+}
+
+namespace {
+
+std::vector<Point_3> fibonacci_points(std::size_t n, bool upper_half_only = false)
+{
+  std::vector<Point_3> p;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double z = 1 - 2 * (double(i) + 0.5) / double(n), r = std::sqrt(1 - z * z), a = 2.399963229728653 * double(i);
+    if(!upper_half_only || z > 0) p.emplace_back(r * std::cos(a), r * std::sin(a), z);
+  }
+  return p;
+}
+
+// The message of the Invalid_input that `f` throws, empty if it throws none.
+template <class F>
+std::string invalid_input_message(const F& f)
+{
+  try {
+    f();
+  } catch(const PG::Invalid_input& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST_CASE("surface mesh: open clouds are refused before meshing", "[surface][mesh][faults]")
+{
+  const std::vector<Point_3> hemisphere = fibonacci_points(800, true);
+  REQUIRE(hemisphere.size() == 400);
+  std::vector<Point_3> patch;
+  for(int i = 0; i < 20; ++i)
+    for(int j = 0; j < 20; ++j) patch.emplace_back(i / 20.0 + 0.01 * ((i * 7 + j) % 3), j / 20.0, 0.0);
+  const std::vector<Point_3>* const clouds[] = {&hemisphere, &patch};
+  for(const std::vector<Point_3>* cloud : clouds)
+    for(bool detect : {true, false}) {
+      PG::Point_set_surface_options o;
+      o.detect_boundary = detect;
+      const PG::Point_set_surface_3<> surface(*cloud, o);
+      CGAL::Surface_mesh<Point_3> mesh;
+      const std::string what = invalid_input_message([&] { PG::mesh_point_set_surface(surface, mesh); });
+      INFO(what);
+      CHECK(what.rfind("the cloud is not closed (or its normals point inwards): the inside of its surface reaches the "
+                       "bounding sphere of the mesh domain (at ", 0) == 0);
+    }
+}
+
+TEST_CASE("surface mesh: the largest number of vertices", "[surface][mesh][faults]")
+{
+  std::mt19937_64 g(35);
+  const std::vector<Point_3> cloud = noisy_unit_sphere(2000, 0.002, g);
+  PG::Point_set_surface_options o;
+  o.detect_boundary = false;
+  const PG::Point_set_surface_3<> surface(cloud, o);
+  // The area estimate is about the sphere's.
+  CHECK(surface.sampled_area() > 0.7 * 4 * 3.14159);
+  CHECK(surface.sampled_area() < 1.3 * 4 * 3.14159);
+  CGAL::Surface_mesh<Point_3> mesh;
+  // Facets of radius 1e-6 need some 10^12 vertices: refused at once, before the mesher runs.
+  PG::Surface_meshing_options tiny;
+  tiny.facet_size = 1e-6;
+  const std::string estimated = invalid_input_message([&] { PG::mesh_point_set_surface(surface, mesh, tiny); });
+  INFO(estimated);
+  CHECK(estimated.rfind("the mesh would have about ", 0) == 0);
+  CHECK(estimated.find("more than the largest number of vertices allowed, 10000000") != std::string::npos);
+  // Within the bound, the mesh as without one.
+  CGAL::Surface_mesh<Point_3> bounded, free;
+  PG::mesh_point_set_surface(surface, bounded, {}, PG::parameters::maximum_number_of_vertices(100000));
+  PG::mesh_point_set_surface(surface, free);
+  const std::size_t needed = num_vertices(free);
+  INFO("the mesh has " << needed << " vertices");
+  CHECK(num_vertices(bounded) == needed);
+  CHECK(CGAL::is_closed(bounded));
+  // One vertex fewer: the estimate, a lower one, does not exceed it, but the mesher reaches it and stops.
+  const std::string reached = invalid_input_message(
+    [&] { PG::mesh_point_set_surface(surface, mesh, {}, PG::parameters::maximum_number_of_vertices(needed - 1)); });
+  INFO(reached);
+  CHECK(reached.rfind("the mesher reached the largest number of vertices allowed, " + std::to_string(needed - 1) +
+                        ", before the facets met the criteria", 0) == 0);
+  // The default criteria make about 1.7 times the estimate (731 vertices here, 421 estimated): a
+  // quarter of the vertices made is refused before meshing.
+  const std::string estimate = invalid_input_message(
+    [&] { PG::mesh_point_set_surface(surface, mesh, {}, PG::parameters::maximum_number_of_vertices(needed / 4)); });
+  CHECK(estimate.rfind("the mesh would have about ", 0) == 0);
+  CHECK_THROWS_AS(PG::mesh_point_set_surface(surface, mesh, {}, PG::parameters::maximum_number_of_vertices(3)), PG::Invalid_input);
+}
+
+TEST_CASE("surface mesh: a far outlier leaves the mesh of the sphere as it is", "[surface][mesh][faults]")
+{
+  const std::vector<Point_3> sphere = fibonacci_points(1500);
+  std::vector<Point_3> with_outlier = sphere;
+  with_outlier.emplace_back(3e10, 0.0, 0.0);
+  PG::Point_set_surface_options o;
+  o.detect_boundary = false;
+  const PG::Point_set_surface_3<> alone(sphere, o), surface(with_outlier, o);
+  REQUIRE(surface.is_isolated(1500));
+  CHECK(surface.sampled_area() == Approx(alone.sampled_area()).epsilon(1e-12));
+  CGAL::Surface_mesh<Point_3> a, b;
+  PG::mesh_point_set_surface(alone, a);
+  PG::mesh_point_set_surface(surface, b);
+  CHECK(num_vertices(a) == num_vertices(b));
+  CHECK(num_faces(a) == num_faces(b));
+  CHECK(CGAL::is_closed(b));
+  double worst = 0;
+  for(auto v : vertices(b)) worst = (std::max)(worst, std::abs(distance_to_origin(b.point(v)) - 1));
+  CHECK(worst < 0.02);
+}
+
+TEST_CASE("surface rays: directions of any nonzero finite length", "[surface][ray][faults]")
+{
+  std::mt19937_64 g(36);
+  const std::vector<Point_3> cloud = noisy_unit_sphere(3000, 0.002, g);
+  PG::Point_set_surface_options o;
+  o.detect_boundary = false;
+  const PG::Point_set_surface_3<> surface(cloud, o);
+  for(int i = 0; i < 20; ++i) {
+    const Vector_3 u = random_direction(g);
+    const Point_3 source = CGAL::ORIGIN + 3 * u;
+    const std::optional<Point_3> unit = surface.intersect(Ray_3(source, -u));
+    REQUIRE(unit);
+    for(double length : {1e308, 1e-320, 4.9e-324 * 7}) {
+      INFO("length " << length);
+      // Subnormal components are rounded to few bits: the reference is the ray along the direction
+      // they hold, scaled exactly into the normal range.
+      const Vector_3 d(-u.x() * length, -u.y() * length, -u.z() * length);
+      const int e = length < 1 ? 1070 : 0;
+      const std::optional<Point_3> along = surface.intersect(source, Vector_3(std::ldexp(d.x(), e), std::ldexp(d.y(), e),
+                                                                             std::ldexp(d.z(), e)));
+      REQUIRE(along);
+      const std::optional<Point_3> hit = surface.intersect(source, d);
+      REQUIRE(hit);
+      CHECK(std::sqrt(CGAL::squared_distance(*hit, *along)) < 1e-9);
+      CHECK(std::sqrt(CGAL::squared_distance(*hit, *unit)) < (length < 1e-300 ? 0.3 : 1e-6));
+      if(length > 1) { // a Ray_3 keeps a long direction too
+        const std::optional<Point_3> ray_hit = surface.intersect(Ray_3(source, d));
+        REQUIRE(ray_hit);
+        CHECK(std::sqrt(CGAL::squared_distance(*ray_hit, *unit)) < 1e-6);
+      }
+    }
+  }
+  const double nan = std::nan("");
+  for(const Vector_3& bad : {Vector_3(0, 0, 0), Vector_3(nan, 0, 1), Vector_3(0, HUGE_VAL, 0)}) {
+    const std::string what = invalid_input_message([&] { surface.intersect(Point_3(0, 0, 3), bad); });
+    CHECK(what == "the direction of the ray is zero or not finite");
+  }
 }

@@ -8,7 +8,8 @@
 // The point-cloud surface commands of proximity_graph: evaluate, project, intersect and mesh. The
 // cloud is a point file (three numbers per line, or six: the point and an oriented normal) or the
 // vertices of a PLY/OFF file; the queries are point files (six numbers per line for rays). One
-// output line per query line, in the order of the input.
+// output line per query line, in the order of the input; where the surface is not defined at a
+// query (no plane fits the cloud there) the line is nan and a warning names the query's line.
 
 #include "commands/surface_commands.h"
 
@@ -30,6 +31,7 @@
 #include <CGAL/Proximity_graphs/mesh_point_set_surface.h>
 
 #include <cmath>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,6 +58,7 @@ struct Surface_command_options
   Command command = Command::evaluate;
   PG::Point_set_surface_options surface;
   PG::Surface_meshing_options meshing;
+  std::size_t max_vertices = 10000000;
   std::vector<std::string> inputs;
   std::string output;
   bool quiet = false;
@@ -86,16 +89,19 @@ const std::vector<Option>& options_of(Command c)
   static const std::vector<Option> mesh = {
     {"--facet-size", nullptr, "S", "the largest facet radius (default: 2 times the\nmedian spacing)"},
     {"--facet-distance", nullptr, "D", "the largest distance of a facet to the surface\n(default: 1/2 the median spacing)"},
+    {"--max-vertices", nullptr, "N", "fail rather than make a mesh of more than N\nvertices (10000000)"},
   };
   static const std::vector<Option> output = {{"--output", "-o", "FILE", "write to FILE instead of standard output"}};
   static const std::vector<Option> mesh_output = {{"--output", "-o", "FILE", "the mesh file, .off or .ply (required)"}};
   static const std::vector<Option> quiet = {{"--quiet", "-q", nullptr, "no progress or summary on stderr"}};
+  static const std::vector<Option> quiet_queries = {
+    {"--quiet", "-q", nullptr, "no progress or summary on stderr (the warnings\nabout queries stay)"}};
   static const auto joined = [](std::vector<std::vector<Option>> parts) {
     std::vector<Option> all;
     for(const auto& p : parts) all.insert(all.end(), p.begin(), p.end());
     return all;
   };
-  static const std::vector<Option> queries = joined({surface, output, quiet}),
+  static const std::vector<Option> queries = joined({surface, output, quiet_queries}),
                                    meshing = joined({surface, mesh, mesh_output, quiet});
   return c == Command::mesh ? meshing : queries;
 }
@@ -128,6 +134,13 @@ Surface_command_options parse_arguments(int argc, char** argv)
     else if(a == "--no-boundary") o.surface.detect_boundary = false;
     else if(a == "--facet-size") o.meshing.facet_size = parse_nonnegative(a, v, false);
     else if(a == "--facet-distance") o.meshing.facet_distance = parse_nonnegative(a, v, false);
+    else if(a == "--max-vertices") {
+      // an integer, also written 1e7; 2^53 keeps every such number exact
+      const double n = parse_nonnegative(a, v, false);
+      if(n != std::floor(n) || n < 4 || n > 9007199254740992.0)
+        throw Cli_error("--max-vertices must be an integer >= 4, got " + internal::quoted_token(v));
+      o.max_vertices = std::size_t(n);
+    }
     else if(a == "--output") o.output = v;
     else if(a == "--quiet") o.quiet = true;
   });
@@ -176,19 +189,66 @@ std::unique_ptr<Surface> make_surface(const Surface_command_options& o, Progress
   const Raw_points<double> cloud = read_points(o.inputs[0], {3, 6}, "the cloud", progress);
   const std::size_t d = std::size_t(cloud.dimension);
   std::vector<std::pair<Point_3, Vector_3>> points;
+  const std::string name = display_name(o.inputs[0]);
   for(std::size_t i = 0; i < cloud.size(); ++i) {
     const double* c = cloud.coordinates.data() + d * i;
     points.push_back({Point_3(c[0], c[1], c[2]), d == 6 ? Vector_3(c[3], c[4], c[5]) : Vector_3(0, 0, 0)});
-    if(d == 6 && c[3] == 0 && c[4] == 0 && c[5] == 0)
-      throw Cli_error(display_name(o.inputs[0]), cloud.line_of(i), "the normal is zero");
+    // Any other normal will do, however long or short: the library scales it to unit length.
+    if(d == 6 && !(std::isfinite(c[3]) && std::isfinite(c[4]) && std::isfinite(c[5])))
+      throw Cli_error(name, cloud.line_of(i), "the normal is not finite");
+    if(d == 6 && c[3] == 0 && c[4] == 0 && c[5] == 0) throw Cli_error(name, cloud.line_of(i), "the normal is zero");
   }
   progress.phase("building the surface");
   const CGAL::First_of_pair_property_map<std::pair<Point_3, Vector_3>> point_map;
   const CGAL::Second_of_pair_property_map<std::pair<Point_3, Vector_3>> normal_map;
-  if(d == 6)
-    return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map).normal_map(normal_map));
-  return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map));
+  try {
+    if(d == 6)
+      return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map).normal_map(normal_map));
+    return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map));
+  } catch(const PG::Invalid_input& e) {
+    // An error about one point names its line as well.
+    if(e.index() != PG::Invalid_input::npos && cloud.line_of(e.index()) > 0)
+      throw Cli_error(name, cloud.line_of(e.index()), e.what());
+    throw;
+  }
 }
+
+// Where no plane fits the cloud, the reason in words.
+std::string no_plane_reason(PG::Surface_fit fit)
+{
+  return fit == PG::Surface_fit::point ? "the cloud points weighted there are all at one place"
+                                       : "the cloud points weighted there lie on one line";
+}
+
+// The warnings of the queries where the surface is not defined: "FILE:LINE: warning: ...", the
+// first `named_limit` of them one by one, then how many more, so that a whole file of such queries
+// does not flood the terminal.
+class Query_warnings
+{
+public:
+  static constexpr std::size_t named_limit = 20;
+
+  Query_warnings(std::string file, Progress& progress) : file_(std::move(file)), progress_(progress) {}
+
+  void add(std::size_t line, const std::string& text)
+  {
+    if(++count_ <= named_limit) progress_.message(file_ + ":" + std::to_string(line) + ": warning: " + text);
+  }
+
+  void finish(const std::string& what)
+  {
+    if(count_ > named_limit)
+      progress_.message(std::string(program_name) + ": " + file_ + ": warning: " + std::to_string(count_ - named_limit) +
+                        " more " + what + " (the first " + std::to_string(named_limit) + " are named above)");
+  }
+
+  std::size_t count() const { return count_; }
+
+private:
+  std::string file_;
+  Progress& progress_;
+  std::size_t count_ = 0;
+};
 
 void write_point(Writer& w, const std::optional<Point_3>& p)
 {
@@ -206,30 +266,54 @@ int run_queries(const Surface_command_options& o, const Surface& surface, Progre
   const Raw_points<double> queries = read_points(o.inputs[1], {rays ? 6 : 3}, rays ? "a ray" : "a query", progress);
   const std::size_t d = std::size_t(queries.dimension), n = queries.size();
   progress.phase((command_name(o.command) + " " + std::to_string(n) + (rays ? " rays" : " queries")).c_str());
+  const std::string name = display_name(o.inputs[1]);
   std::size_t failed = 0;
+  Query_warnings warnings(name, progress);
+  // Every ray is checked before any output, so that a bad one leaves no partial output behind.
+  if(rays)
+    for(std::size_t i = 0; i < n; ++i) {
+      const double* c = queries.coordinates.data() + d * i;
+      if(!(std::isfinite(c[3]) && std::isfinite(c[4]) && std::isfinite(c[5])))
+        throw Cli_error(name, queries.line_of(i), "the ray's direction is not finite");
+      if(c[3] == 0 && c[4] == 0 && c[5] == 0) throw Cli_error(name, queries.line_of(i), "the ray's direction is zero");
+    }
   write_output(o.output, [&](Writer& w) {
     for(std::size_t i = 0; i < n; ++i) {
       const double* c = queries.coordinates.data() + d * i;
       const Point_3 x(c[0], c[1], c[2]);
       if(o.command == Command::evaluate) {
-        w << surface(x) << '\n';
+        const Surface::Evaluation e = surface.evaluate(x);
+        if(std::isnan(e.value)) {
+          ++failed;
+          warnings.add(queries.line_of(i), "no plane fits the cloud near this query (" + no_plane_reason(e.fit) +
+                                             ") and no oriented normal is known there: f is not defined (nan)");
+          w << "nan\n";
+        } else {
+          w << e.value << '\n';
+        }
       } else if(o.command == Command::project) {
-        const std::optional<Point_3> p = surface.project(x);
-        failed += !p;
-        write_point(w, p);
+        const Surface::Projection p = surface.projection(x);
+        failed += !p.point;
+        if(p.failure == PG::Projection_failure::no_plane)
+          warnings.add(queries.line_of(i), "no plane fits the cloud on the way from this query to the surface (" +
+                                             no_plane_reason(p.fit) + "): not projected (nan nan nan)");
+        write_point(w, p.point);
       } else {
-        if(c[3] == 0 && c[4] == 0 && c[5] == 0)
-          throw Cli_error(display_name(o.inputs[1]), queries.line_of(i), "the ray's direction is zero");
-        const std::optional<Point_3> p = surface.intersect(K::Ray_3(x, Vector_3(c[3], c[4], c[5])));
+        // (not a Ray_3: its second point would lose a direction much shorter than the source's coordinates)
+        const std::optional<Point_3> p = surface.intersect(x, Vector_3(c[3], c[4], c[5]));
         failed += !p;
         write_point(w, p);
       }
       if(i % 1024 == 0) progress.fraction(double(i) / double(n));
     }
   });
+  warnings.finish(o.command == Command::evaluate ? "queries have no value" : "queries have no plane on the way");
   std::string summary = std::to_string(surface.size()) + " cloud points, " + std::to_string(n) + (rays ? " rays" : " queries");
-  if(o.command != Command::evaluate)
-    summary += ", " + std::to_string(failed) + (rays ? " without a hit" : " not projected");
+  if(o.command == Command::evaluate)
+    summary += failed > 0 ? ", " + std::to_string(failed) + " without a value" : "";
+  else
+    summary += ", " + std::to_string(failed) + (rays ? " without a hit" : " not projected") +
+               (warnings.count() > 0 ? " (" + std::to_string(warnings.count()) + " for want of a plane)" : "");
   progress.finish(summary);
   return 0;
 }
@@ -238,7 +322,15 @@ int run_mesh(const Surface_command_options& o, const Surface& surface, Progress&
 {
   progress.phase("meshing the zero set");
   CGAL::Surface_mesh<Point_3> mesh;
-  PG::mesh_point_set_surface(surface, mesh, o.meshing);
+  try {
+    PG::mesh_point_set_surface(surface, mesh, o.meshing, PG::parameters::maximum_number_of_vertices(o.max_vertices));
+  } catch(const PG::Invalid_input& e) {
+    // The cloud is what cannot be meshed (open, or too large for the bound): name its file.
+    std::string what = e.what();
+    if(what.find("the largest number of vertices allowed") != std::string::npos)
+      what += "; raise --max-vertices or the facet size";
+    throw Cli_error(display_name(o.inputs[0]), 0, what);
+  }
   if(num_faces(mesh) == 0) throw Cli_error("the mesher found no surface in the cloud's bounding sphere");
   progress.phase("writing");
   const bool ply = has_extension(o.output, ".ply");
@@ -294,12 +386,17 @@ std::string surface_command_help(std::string_view name)
   switch(c) {
     case Command::evaluate:
       h = "Usage: proximity_graph evaluate [options] CLOUD QUERIES\n\n"
-          "Prints f at each query point (x y z per line of QUERIES).\n";
+          "Prints f at each query point (x y z per line of QUERIES), or 'nan' where f is\n"
+          "not defined: no plane fits the cloud there (its points near the query lie on\n"
+          "a line or at one place) and no oriented normal is known; a warning on stderr\n"
+          "names the line of each such query.\n";
       break;
     case Command::project:
       h = "Usage: proximity_graph project [options] CLOUD QUERIES\n\n"
           "Prints each query point (x y z per line) projected onto the surface, 'x y z',\n"
-          "or 'nan nan nan' where that fails or falls outside a detected boundary.\n";
+          "or 'nan nan nan' where that fails or falls outside a detected boundary; where\n"
+          "it fails because no plane fits the cloud on the way, a warning on stderr names\n"
+          "the query's line.\n";
       break;
     case Command::intersect:
       h = "Usage: proximity_graph intersect [options] CLOUD RAYS\n\n"
@@ -308,7 +405,10 @@ std::string surface_command_help(std::string_view name)
       break;
     case Command::mesh:
       h = "Usage: proximity_graph mesh [options] CLOUD -o OUT.off|OUT.ply\n\n"
-          "Meshes the zero set (the cloud must be closed).\n";
+          "Meshes the zero set. The cloud must be closed: an open one (a patch, a\n"
+          "hemisphere) is refused before meshing. So is a mesh of more than\n"
+          "--max-vertices vertices, estimated from the facet size before meshing, or\n"
+          "reached while meshing (the mesher then stops).\n";
       break;
   }
   h += "\n" + std::string(cloud_help) + "\nOptions:\n";

@@ -12,6 +12,7 @@
 #include <CGAL/Proximity_graphs/internal/input/Point_range.h>
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/surface/Cloud_graph.h>
+#include <CGAL/Proximity_graphs/internal/surface/Unit_vector.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
@@ -46,6 +47,32 @@ enum class Surface_distance
 {
   euclidean, ///< the distance from x
   geodesic   ///< along the r-sphere-of-influence graph: hop-weighted path lengths from x's nearest edge
+};
+
+/*!
+\ingroup PkgProximityGraphsRef
+How the cloud points weighted at a location spread, which decides whether a plane is fitted there
+(`Point_set_surface_3::Evaluation::fit`). The spread is measured by the eigenvalues
+\f$ \lambda_1 \le \lambda_2 \le \lambda_3 \f$ of their weighted covariance.
+*/
+enum class Surface_fit
+{
+  plane, ///< they span a plane: \f$ n(x) \f$ is the normal of the plane fitted to them
+  line,  ///< they lie on one line: two distinct points, or more whose spread across the line is below
+         ///< \f$ 10^{-3} \f$ of the spread along it (\f$ \lambda_2 \le 10^{-6} \lambda_3 \f$); no plane is defined
+  point  ///< they are all at one place (one point, or coincident ones); no plane is defined
+};
+
+/*!
+\ingroup PkgProximityGraphsRef
+Why `Point_set_surface_3::projection()` found no point.
+*/
+enum class Projection_failure
+{
+  none,             ///< a point was found
+  no_plane,         ///< a location on the way has no fitted plane (see `Surface_fit`)
+  outside_boundary, ///< a location on the way is past a detected boundary
+  no_convergence    ///< the steps did not settle within the number of iterations allowed
 };
 
 /*!
@@ -104,8 +131,18 @@ spanning tree of the r-SIG (Hoppe's method) with edge costs \f$ 1 - |n_i \cdot n
 highest point of each connected component, whose normal is made to point upwards (+z); so f has
 one sign on each side of the surface, and on a closed cloud the normals point outwards. Clouds with
 holes or several pieces are handled component by component. The zero set and the projection do
-not depend on the orientation, except where fewer than three cloud points have a weight: there the
-oriented normal replaces the undetermined \f$ n(x) \f$.
+not depend on the orientation, except where the weighted cloud points fit no plane (fewer than
+three, or all on one line or at one place, see `Surface_fit`): there the oriented normal replaces
+the undetermined \f$ n(x) \f$, and where there is none either (a collinear cloud, for instance),
+f is not defined: the evaluation says so (`Evaluation::fit`) and its values are NaN. Points without
+a plane of their own get no oriented normal; the propagation goes around them.
+
+An r-SIG edge longer than 16 times the smaller radius of influence of its two ends is not used: it
+exists only because the sphere of influence of the other end, an isolated point such as an outlier
+far from the cloud, is more than 15 times larger and reaches across the cloud. So an outlier is a
+component of its own (`is_isolated()`), without a plane, and changes neither the sampling density
+nor the weights anywhere else; a location whose nearest cloud point is isolated weights that point
+alone.
 
 \tparam Kernel a \cgal kernel with `double` coordinates (default `CGAL::Epick`)
 */
@@ -139,8 +176,22 @@ public:
     double nearest_distance = 0;
     /// how many cloud points have a positive weight
     std::size_t support = 0;
+    /// whether those points span a plane; if not, \f$ n(x) \f$ is the oriented normal at x, and where
+    /// there is none, `value`, `raw_value` and `normal` are NaN
+    Surface_fit fit = Surface_fit::plane;
     /// false where boundary detection puts x outside the surface
     bool inside = true;
+  };
+
+  /// what `projection()` finds
+  struct Projection
+  {
+    /// the point on the surface, nothing if the projection failed
+    std::optional<Point_3> point;
+    /// why it failed, `Projection_failure::none` if it did not
+    Projection_failure failure = Projection_failure::none;
+    /// with `Projection_failure::no_plane`: how the weighted points spread where no plane was fitted
+    Surface_fit fit = Surface_fit::plane;
   };
 
   /*!
@@ -157,7 +208,8 @@ public:
       \cgalParamDefault{`CGAL::Identity_property_map`}
     \cgalParamNEnd
     \cgalParamNBegin{normal_map}
-      \cgalParamDescription{a property map to oriented normals of the points (of any length but zero),
+      \cgalParamDescription{a property map to oriented normals of the points (any finite vector but zero,
+      of any length: they are normalised without overflow or underflow),
       for instance those of a scan; they decide the sign of \f$ n(x) \f$ instead of the propagation
       of `Point_set_surface_options::orient_normals`}
       \cgalParamType{a model of `ReadablePropertyMap` whose value type is a \cgal `Vector_3`}
@@ -165,8 +217,8 @@ public:
     \cgalParamNEnd
   \cgalNamedParamsEnd
   \throws Invalid_input if there are fewer than `options.r + 1` distinct points, a coordinate is not
-          finite, a given normal is zero or not finite, or an option is out of range (r = 0, `eta` or
-          `theta_epsilon` not positive, ...)
+          finite, a given normal is zero or not finite (`Invalid_input::index()` is the position of its
+          point), or an option is out of range (r = 0, `eta` or `theta_epsilon` not positive, ...)
   */
   template <class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Point_set_surface_3(const PointRange& points, const Point_set_surface_options& options = {},
@@ -197,28 +249,37 @@ public:
   /// the options
   const Point_set_surface_options& options() const { return options_; }
 
-  /// \f$ \hat f(x) \f$: negative, zero or positive on the two sides of the surface (up to the orientation of n)
+  /// \f$ \hat f(x) \f$: negative, zero or positive on the two sides of the surface (up to the orientation
+  /// of n); NaN where f is not defined (no plane and no oriented normal, see `Evaluation::fit`)
   double operator()(const Point_3& x) const { return evaluate(x).value; }
 
   /// evaluates the surface's function and its ingredients at `x`
   Evaluation evaluate(const Point_3& x) const
   {
-    const std::array<double, 3> q{{CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z())}};
+    // All of it in the scaled coordinates (see `exponent_`), the lengths of the result scaled back.
+    const std::array<double, 3> q{
+      {inner(CGAL::to_double(x.x())), inner(CGAL::to_double(x.y())), inner(CGAL::to_double(x.z()))}};
     const Location loc = locate(q);
     Evaluation result;
-    result.sampling_radius = loc.radius;
-    result.nearest_distance = loc.nearest_distance;
-    result.bandwidth = options_.bandwidth > 0 ? options_.bandwidth
-                                              : weight_.bandwidth_for_support(options_.eta * loc.radius);
-    const double support = weight_.support(result.bandwidth);
-    // The weighted average and covariance, accumulated about the nearest point for accuracy.
+    const double h = bandwidth_ > 0 ? bandwidth_ : weight_.bandwidth_for_support(options_.eta * loc.radius);
+    result.sampling_radius = outer(loc.radius);
+    result.nearest_distance = outer(loc.nearest_distance);
+    result.bandwidth = options_.bandwidth > 0 ? options_.bandwidth : outer(h);
+    const double unit = h > 0 ? h : 1;
+    const double support = weight_.support(h);
+    // The weighted average and covariance, accumulated about the nearest point for accuracy, in
+    // units of the bandwidth: the offsets are then at most a few units, so that their squares
+    // neither underflow on a tiny cloud nor overflow on a huge one.
     const double* o = at(loc.first);
     double total = 0, s[3] = {0, 0, 0}, m[6] = {0, 0, 0, 0, 0, 0};
+    // The first distinct sites (groups of coincident points) with a weight, up to three: fewer
+    // than three fit no plane, whatever the number of points.
+    std::size_t sites = 0, site[2] = {0, 0};
     const auto add = [&](std::size_t i, double distance) {
-      const double w = weight_(distance, result.bandwidth);
+      const double w = weight_(distance, h);
       if(!(w > 0)) return;
       const double* p = at(i);
-      const double d[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
+      const double d[3] = {(p[0] - o[0]) / unit, (p[1] - o[1]) / unit, (p[2] - o[2]) / unit};
       total += w;
       for(int k = 0; k < 3; ++k) s[k] += w * d[k];
       m[0] += w * d[0] * d[0];
@@ -228,8 +289,13 @@ public:
       m[4] += w * d[1] * d[2];
       m[5] += w * d[2] * d[2];
       ++result.support;
+      const std::size_t r = graph_.representative(i);
+      if(sites < 2 && (sites == 0 || r != site[0])) site[sites++] = r;
+      else if(sites == 2 && r != site[0] && r != site[1]) sites = 3;
     };
-    if(options_.distance == Surface_distance::euclidean)
+    if(graph_.isolated(loc.first)) // no sampling density: the point (its group) alone
+      for(std::size_t member : graph_.members(loc.first)) add(member, 0);
+    else if(options_.distance == Surface_distance::euclidean)
       tree_->for_each_in_ball(q.data(), support * support * (1 + 1e-12), [&](std::size_t position, double d2) {
         add(tree_->order()[position], std::sqrt(d2));
       });
@@ -244,33 +310,43 @@ public:
     const Symmetric_matrix_3 b{{m[0] - total * c[0] * c[0], m[1] - total * c[0] * c[1], m[2] - total * c[0] * c[2],
                                 m[3] - total * c[1] * c[1], m[4] - total * c[1] * c[2], m[5] - total * c[2] * c[2]}};
     Smallest_eigenpair_3 e = smallest_eigenpair(b);
+    result.fit = sites < 2                                 ? Surface_fit::point
+                 : sites == 2 || on_a_line(b, e.value) ? Surface_fit::line
+                                                       : Surface_fit::plane;
+    bool defined = result.fit == Surface_fit::plane;
     if(!oriented_.empty()) { // the oriented normals at p1* and p2*, interpolated, give the sign
-      double reference[3], reference_length = 0, agreement = 0;
+      double reference[3], agreement = 0;
       for(std::size_t k = 0; k < 3; ++k) {
         reference[k] = (1 - loc.along) * oriented_[3 * loc.first + k] + loc.along * oriented_[3 * loc.second + k];
-        reference_length += reference[k] * reference[k];
         agreement += e.vector[k] * reference[k];
       }
-      reference_length = std::sqrt(reference_length);
-      if(result.support < 3 && reference_length > 0) {
-        // One or two points fit no plane (their spread is a point or a line): take the oriented
-        // normal instead of an arbitrary direction of the degenerate covariance.
-        for(std::size_t k = 0; k < 3; ++k) e.vector[k] = reference[k] / reference_length;
+      const std::optional<std::array<double, 3>> oriented = internal::unit_vector(reference[0], reference[1], reference[2]);
+      if(!defined && oriented) {
+        // No plane (one point, two, or a row of them: their spread is a point or a line): take the
+        // oriented normal instead of an arbitrary direction of the degenerate covariance.
+        for(std::size_t k = 0; k < 3; ++k) e.vector[k] = (*oriented)[k];
+        defined = true;
       } else if(agreement < 0) {
         for(double& v : e.vector) v = -v;
       }
     }
-    const double a[3] = {o[0] + c[0], o[1] + c[1], o[2] + c[2]};
-    result.average = Point_3(a[0], a[1], a[2]);
+    const double a[3] = {o[0] + c[0] * unit, o[1] + c[1] * unit, o[2] + c[2] * unit};
+    result.average = Point_3(outer(a[0]), outer(a[1]), outer(a[2]));
+    if(!defined) { // neither a plane nor an oriented normal: f has no value here
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      result.normal = Vector_3(nan, nan, nan);
+      result.raw_value = result.value = nan;
+      return result;
+    }
     result.normal = Vector_3(e.vector[0], e.vector[1], e.vector[2]);
-    result.raw_value = e.vector[0] * (a[0] - q[0]) + e.vector[1] * (a[1] - q[1]) + e.vector[2] * (a[2] - q[2]);
-    result.value = result.raw_value;
+    const double raw = e.vector[0] * (a[0] - q[0]) + e.vector[1] * (a[1] - q[1]) + e.vector[2] * (a[2] - q[2]);
+    result.raw_value = result.value = outer(raw);
     if(options_.detect_boundary) {
       const double away = std::sqrt((a[0] - q[0]) * (a[0] - q[0]) + (a[1] - q[1]) * (a[1] - q[1]) + (a[2] - q[2]) * (a[2] - q[2]));
       // |f| small while the average is far: x is beside the cloud, past its rim.
       const double epsilon = 1e-3 * loc.radius;
-      if(!(std::abs(result.raw_value) > epsilon || away < 2 * loc.radius)) {
-        result.value = away;
+      if(!(std::abs(raw) > epsilon || away < 2 * loc.radius)) {
+        result.value = outer(away);
         result.inside = false;
       }
     }
@@ -282,45 +358,80 @@ public:
   `tolerance` times the local sampling density. Where f jumps across zero (its weights change
   abruptly between the Voronoi cells of cloud points far apart), the steps can jump back and forth;
   the zero between two such steps is then found by bisection and accepted if \f$ |f| \f$ is below a
-  tenth of the sampling density there. Nothing when neither happens within `max_iterations` steps,
-  or when the point reached is outside a detected boundary or has fewer than three cloud points
-  in its support (no plane is fitted there).
+  tenth of the sampling density there. The projection fails when neither happens within
+  `max_iterations` steps, or when a location on the way is outside a detected boundary or has no
+  plane fitted to its weighted cloud points (`Surface_fit`); `Projection::failure` tells which.
   */
-  std::optional<Point_3> project(const Point_3& x, std::size_t max_iterations = 50, double tolerance = 1e-6) const
+  Projection projection(const Point_3& x, std::size_t max_iterations = 50, double tolerance = 1e-6) const
   {
+    Projection result;
     Point_3 y = x;
     std::optional<std::pair<Point_3, double>> previous; // the last location and its f
     for(std::size_t i = 0; i < max_iterations; ++i) {
       const Evaluation e = evaluate(y);
-      if(!e.inside || e.support < 3) return std::nullopt; // fewer than three points fit no plane
-      if(std::abs(e.raw_value) <= tolerance * e.sampling_radius) return y;
+      if(e.fit != Surface_fit::plane) { // the oriented normal alone says nothing of where the surface is
+        result.failure = Projection_failure::no_plane;
+        result.fit = e.fit;
+        return result;
+      }
+      if(!e.inside) {
+        result.failure = Projection_failure::outside_boundary;
+        return result;
+      }
+      if(std::abs(e.raw_value) <= tolerance * e.sampling_radius) {
+        result.point = y;
+        return result;
+      }
       if(previous && (previous->second < 0) != (e.raw_value < 0)) {
-        if(const std::optional<Point_3> zero = zero_between(previous->first, previous->second, y, tolerance)) return zero;
+        if(const std::optional<Point_3> zero = zero_between(previous->first, previous->second, y, tolerance)) {
+          result.point = zero;
+          return result;
+        }
       }
       previous = std::make_pair(y, e.raw_value);
       y = y + e.raw_value * e.normal;
     }
-    return std::nullopt;
+    result.failure = Projection_failure::no_convergence;
+    return result;
+  }
+
+  /// the point found by `projection()`, nothing if it fails
+  std::optional<Point_3> project(const Point_3& x, std::size_t max_iterations = 50, double tolerance = 1e-6) const
+  {
+    return projection(x, max_iterations, tolerance).point;
   }
 
   /*!
   the first point where the ray crosses the surface, nothing if it does not. The ray is followed through
   the cloud's bounding box, widened by the largest support of the weights, in steps of half the
   distance to the nearest cloud point or of \f$ |f| / 2 \f$ (whichever is smaller; at least a quarter
-  of the local sampling density \f$ r(x) \f$). A change of the sign of f between two steps is
+  of the local sampling density \f$ r(x) \f$, and at least the distance by which the nearest cloud
+  point is farther than the largest support: stretches of the ray that far from the cloud are
+  passed in one step, so that the number of steps does not grow with the size of the box, which
+  one far outlier can make huge). A change of the sign of f between two steps is
   narrowed by bisection to `tolerance` times \f$ r(x) \f$, and taken as a crossing only where
   \f$ |f| \f$ is at most \f$ r(x) / 10 \f$ there (the sign of \f$ n(x) \f$ can also flip far from the cloud,
-  where f jumps) and the location is inside a detected boundary.
+  where f jumps), a plane is fitted and the location is inside a detected boundary.
+  \throws Invalid_input if the direction of the ray is zero or not finite (any other length will do)
   */
   std::optional<Point_3> intersect(const Ray_3& ray, double tolerance = 1e-6) const
   {
-    const Point_3 source = ray.source();
-    const Vector_3 direction = ray.to_vector();
-    const double length = std::sqrt(CGAL::to_double(direction.squared_length()));
-    if(!(length > 0) || !std::isfinite(length)) throw Invalid_input("the ray has no direction");
+    return intersect(ray.source(), ray.to_vector(), tolerance);
+  }
+
+  /*!
+  the same for the ray from `source` along `direction`. A `Ray_3` holds its direction as a second
+  point, in which a direction much shorter than the coordinates of the source is lost (and one near
+  the largest double overflows); this form takes any nonzero finite direction as it is.
+  \throws Invalid_input if `direction` is zero or not finite
+  */
+  std::optional<Point_3> intersect(const Point_3& source, const Vector_3& direction, double tolerance = 1e-6) const
+  {
+    const std::optional<std::array<double, 3>> unit = internal::unit_vector(
+      CGAL::to_double(direction.x()), CGAL::to_double(direction.y()), CGAL::to_double(direction.z()));
+    if(!unit) throw Invalid_input("the direction of the ray is zero or not finite");
     const double o[3] = {CGAL::to_double(source.x()), CGAL::to_double(source.y()), CGAL::to_double(source.z())};
-    const double u[3] = {CGAL::to_double(direction.x()) / length, CGAL::to_double(direction.y()) / length,
-                         CGAL::to_double(direction.z()) / length};
+    const double* u = unit->data();
     // Clip to the widened box (slab method); t is the distance from the source.
     double enter = 0, leave = std::numeric_limits<double>::infinity();
     for(int k = 0; k < 3; ++k) {
@@ -339,11 +450,13 @@ public:
     double t = enter;
     Evaluation here = evaluate(at_distance(t));
     while(t < leave) {
-      const double step = (std::max)(0.25 * here.sampling_radius,
-                                     0.5 * (std::min)(here.nearest_distance, std::abs(here.raw_value)));
+      const double step = (std::max)({0.25 * here.sampling_radius,
+                                      0.5 * (std::min)(here.nearest_distance, std::abs(here.raw_value)),
+                                      here.nearest_distance - margin_});
       const double next_t = (std::min)(leave, t + step);
       const Evaluation next = evaluate(at_distance(next_t));
-      if((here.raw_value < 0) != (next.raw_value < 0)) {
+      // (where f is not defined, no plane is either: no crossing there)
+      if(!std::isnan(here.raw_value) && !std::isnan(next.raw_value) && (here.raw_value < 0) != (next.raw_value < 0)) {
         if(const std::optional<Point_3> zero = zero_between(at_distance(t), here.raw_value, at_distance(next_t), tolerance))
           return zero;
       }
@@ -354,7 +467,7 @@ public:
   }
 
   /// the `i`-th cloud point (in input order)
-  Point_3 point(std::size_t i) const { return Point_3(at(i)[0], at(i)[1], at(i)[2]); }
+  Point_3 point(std::size_t i) const { return Point_3(outer(at(i)[0]), outer(at(i)[1]), outer(at(i)[2])); }
 
   /// whether the sign of \f$ n(x) \f$ follows oriented normals (propagated or given)
   bool has_oriented_normals() const { return !oriented_.empty(); }
@@ -362,8 +475,27 @@ public:
   /// the bounding box of the cloud
   CGAL::Bbox_3 bbox() const { return CGAL::Bbox_3(box_[0], box_[1], box_[2], box_[3], box_[4], box_[5]); }
 
-  /// the sampling density \f$ r \f$ at the `i`-th cloud point: its longest r-SIG edge divided by r
-  double sampling_radius(std::size_t i) const { return graph_.longest_edge(i) / double(options_.r); }
+  /// the sampling density \f$ r \f$ at the `i`-th cloud point: its longest r-SIG edge divided by r (0 if it is isolated)
+  double sampling_radius(std::size_t i) const { return outer(graph_.longest_edge(i) / double(options_.r)); }
+
+  /*!
+  an estimate of the area of the sampled surface: the sum over the distinct cloud points that are
+  not isolated of \f$ \pi \rho^2 / r \f$, \f$ \rho \f$ their radius of influence (the distance to the r-th
+  nearest other point; a disc of that radius holds about r points of a uniform sampling). NaN if
+  the graph the surface was built on has no radii (`Influence_graph::radius`).
+  */
+  double sampled_area() const
+  {
+    if(!graph_.has_radii()) return std::numeric_limits<double>::quiet_NaN();
+    double area = 0;
+    for(std::size_t i = 0; i < size(); ++i)
+      if(graph_.representative(i) == i && !graph_.isolated(i)) area += graph_.radius(i) * graph_.radius(i);
+    return std::ldexp(3.141592653589793 * area / double(options_.r), 2 * exponent_);
+  }
+
+  /// whether the `i`-th cloud point has no r-SIG edge that the surface uses (see the class description):
+  /// a component of its own, without a plane, that influences no other location
+  bool is_isolated(std::size_t i) const { return graph_.isolated(i); }
 
 private:
   template <class PointRange, class NP>
@@ -375,21 +507,44 @@ private:
     if(!(options_.eta > 0) || !std::isfinite(options_.eta)) throw Invalid_input("eta must be a positive number");
     if(!(options_.bandwidth >= 0) || !std::isfinite(options_.bandwidth))
       throw Invalid_input("the bandwidth must be 0 (automatic) or a positive number");
-    std::vector<Point_3> cloud;
     std::vector<double> coordinates;
+    std::size_t n = 0;
     for(const Value_type& value : points) {
       const auto& p = get(point_map, value);
-      for(int k = 0; k < 3; ++k) internal::check_double_range(p.cartesian(k), cloud.size());
-      cloud.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-      for(int k = 0; k < 3; ++k) coordinates.push_back(cloud.back()[k]);
+      for(int k = 0; k < 3; ++k) internal::check_double_range(p.cartesian(k), n);
+      for(int k = 0; k < 3; ++k) coordinates.push_back(CGAL::to_double(p.cartesian(k)));
+      ++n;
     }
-    const std::size_t n = cloud.size();
     if(n == 0) throw Invalid_input("the cloud has no points");
     if(given != nullptr && given->number_of_points != n)
       throw Invalid_input("the graph was made on " + std::to_string(given->number_of_points) + " points, the cloud has " +
                           std::to_string(n));
+    // The power of two that brings the cloud's extent into [1, 2): the surface works on the
+    // coordinates divided by it. The division is exact, and so is every comparison of
+    // distances (the graph is the same), but the squares of the offsets that the kd-tree, the
+    // edge lengths and the covariance take neither underflow on a tiny cloud (1e-200) nor overflow
+    // on a huge one (1e160).
+    double extent = 0;
+    for(std::size_t k = 0; k < 3; ++k) {
+      double lo = coordinates[k], hi = coordinates[k];
+      for(std::size_t i = 1; i < n; ++i) {
+        lo = (std::min)(lo, coordinates[3 * i + k]);
+        hi = (std::max)(hi, coordinates[3 * i + k]);
+      }
+      extent = (std::max)(extent, hi - lo);
+    }
+    exponent_ = extent > 0 && std::isfinite(extent) ? std::ilogb(extent) : 0;
+    for(double& c : coordinates) c = inner(c);
+    bandwidth_ = inner(options_.bandwidth);
+    if(options_.bandwidth > 0 && !(bandwidth_ > 0)) bandwidth_ = std::numeric_limits<double>::denorm_min();
+    std::vector<Point_3> cloud;
+    if(given == nullptr)
+      for(std::size_t i = 0; i < n; ++i)
+        cloud.emplace_back(coordinates[3 * i], coordinates[3 * i + 1], coordinates[3 * i + 2]);
     const Influence_graph built = given != nullptr ? Influence_graph{} : make_r_sphere_of_influence_graph(cloud, options_.r);
-    graph_ = internal::Cloud_graph(std::move(coordinates), given != nullptr ? *given : built);
+    // a graph made on the given points has its radii in their units
+    graph_ = internal::Cloud_graph(std::move(coordinates), given != nullptr ? *given : built,
+                                   given != nullptr ? exponent_ : 0);
     std::vector<internal::Point_kd_tree::Id> ids(n);
     for(std::size_t i = 0; i < n; ++i) ids[i] = internal::Point_kd_tree::Id(i);
     tree_ = std::make_unique<internal::Point_kd_tree>(3, graph_.coordinates(), ids);
@@ -399,16 +554,18 @@ private:
         box_[k] = (std::min)(box_[k], at(i)[k]);
         box_[k + 3] = (std::max)(box_[k + 3], at(i)[k]);
       }
+    for(double& b : box_) b = outer(b);
     const double widest = graph_.longest_edge() / double(options_.r);
-    margin_ = weight_.support(options_.bandwidth > 0 ? options_.bandwidth
-                                                     : weight_.bandwidth_for_support(options_.eta * widest));
+    margin_ =
+      outer(weight_.support(bandwidth_ > 0 ? bandwidth_ : weight_.bandwidth_for_support(options_.eta * widest)));
     if constexpr(!parameters::is_default_parameter<NP, CGAL::internal_np::normal_t>::value)
       take_normals(points, parameters::get_parameter(np, CGAL::internal_np::normal_map));
     else if(options_.orient_normals)
       orient_normals();
   }
 
-  // The unoriented normal at every representative, then propagated along the graph.
+  // The unoriented normal at every representative, then propagated along the graph; a point
+  // without a plane has none (zero), and gets none.
   void orient_normals()
   {
     const std::size_t n = size();
@@ -416,6 +573,7 @@ private:
     for(std::size_t i = 0; i < n; ++i) {
       if(graph_.representative(i) != i) continue;
       const Evaluation e = evaluate(point(i));
+      if(e.fit != Surface_fit::plane) continue;
       normal[3 * i] = e.normal.x();
       normal[3 * i + 1] = e.normal.y();
       normal[3 * i + 2] = e.normal.z();
@@ -429,7 +587,26 @@ private:
     double nearest_distance = 0; // |x - p1*|
   };
 
+  // the i-th point in the scaled coordinates
   const double* at(std::size_t i) const { return graph_.at(i); }
+  // a coordinate or length in the scaled units, and back
+  double inner(double v) const { return std::ldexp(v, -exponent_); }
+  double outer(double v) const { return std::ldexp(v, exponent_); }
+
+  // Whether the spread of the covariance `b`, whose smallest eigenvalue is `l1`, is a line: its
+  // middle eigenvalue at most 1e-6 times its largest (the spread across the line at most 1e-3 of
+  // that along it; an exact line leaves rounding errors near 1e-16 there, a row of points written
+  // with six digits about 1e-10). The two larger eigenvalues are the roots of t^2 - s t + p, with
+  // s = trace - l1 and p = (sum of the principal 2x2 minors) - l1 s.
+  static bool on_a_line(const Symmetric_matrix_3& b, double l1)
+  {
+    const double trace = b[0] + b[3] + b[5];
+    const double minors = b[0] * b[3] - b[1] * b[1] + b[0] * b[5] - b[2] * b[2] + b[3] * b[5] - b[4] * b[4];
+    const double sum = trace - l1, product = (std::max)(0.0, minors - l1 * sum);
+    if(!(sum > 0)) return true;
+    const double largest = 0.5 * (sum + std::sqrt((std::max)(0.0, sum * sum - 4 * product)));
+    return product / largest <= 1e-6 * largest;
+  }
   static double squared_distance(const double* a, const double* b) { return internal::Cloud_graph::squared_distance(a, b); }
 
   // p1*, the closest point p^ on its edges, p2* and r(x) (manual, section "What the Graph Does").
@@ -441,14 +618,17 @@ private:
     Point_3 lo = a, hi = b;
     const bool lo_negative = fa < 0;
     Evaluation middle = evaluate(CGAL::midpoint(lo, hi));
-    for(int i = 0; i < 200 && std::sqrt(CGAL::to_double(CGAL::squared_distance(lo, hi))) > tolerance * middle.sampling_radius; ++i) {
+    const auto length = [](const Point_3& p, const Point_3& q) { // without overflow on huge clouds
+      return std::hypot(CGAL::to_double(q.x() - p.x()), CGAL::to_double(q.y() - p.y()), CGAL::to_double(q.z() - p.z()));
+    };
+    for(int i = 0; i < 200 && length(lo, hi) > tolerance * middle.sampling_radius; ++i) {
       const Point_3 m = CGAL::midpoint(lo, hi);
       middle = evaluate(m);
       ((middle.raw_value < 0) == lo_negative ? lo : hi) = m;
     }
     const Point_3 zero = CGAL::midpoint(lo, hi);
     const Evaluation e = evaluate(zero);
-    if(e.inside && e.support >= 3 && std::abs(e.raw_value) <= 0.1 * e.sampling_radius) return zero;
+    if(e.inside && e.fit == Surface_fit::plane && std::abs(e.raw_value) <= 0.1 * e.sampling_radius) return zero;
     return std::nullopt;
   }
 
@@ -459,11 +639,11 @@ private:
     std::size_t i = 0;
     for(const auto& value : points) {
       const auto& v = get(normal_map, value);
-      const double c[3] = {CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())};
-      const double length = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-      if(!(length > 0) || !std::isfinite(length))
-        throw Invalid_input("the normal of point " + std::to_string(i) + " is zero or not finite");
-      for(std::size_t k = 0; k < 3; ++k) oriented_[3 * i + k] = c[k] / length;
+      const std::optional<std::array<double, 3>> unit =
+        internal::unit_vector(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
+      if(!unit)
+        throw Invalid_input("the normal of the " + internal::ordinal(i + 1) + " point is zero or not finite", i);
+      for(std::size_t k = 0; k < 3; ++k) oriented_[3 * i + k] = (*unit)[k];
       ++i;
     }
   }
@@ -525,6 +705,8 @@ private:
   Surface_weight weight_;
   internal::Cloud_graph graph_;  // the cloud, its r-SIG, the geodesic search
   std::unique_ptr<internal::Point_kd_tree> tree_;
+  int exponent_ = 0;             // the cloud's coordinates are divided by 2^exponent_ (see initialize())
+  double bandwidth_ = 0;         // the fixed bandwidth in those units, 0 if automatic
   std::array<double, 6> box_{};  // the cloud's bounding box: minima, then maxima
   double margin_ = 0;            // how far beyond the box f is followed: the largest support
   std::vector<double> oriented_; // 3 per point: the oriented normals (of representatives), empty if not oriented

@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -40,21 +41,44 @@ struct Geodesic_source
 
 // The cloud and its r-sphere-of-influence graph as the surface uses them: double coordinates,
 // the groups of coincident points (every member is reached through its representative), the real
-// edges as an adjacency with their lengths, the longest edge at each point, the geodesic search
-// and the propagation of normals along the graph.
+// edges as an adjacency with their lengths (without the edges of isolated points, see
+// `isolation_factor`), the longest edge at each point, the geodesic search and the propagation of
+// normals along the graph.
 class Cloud_graph
 {
 public:
+  // An r-SIG edge pq exists when |pq| <= rho_p + rho_q (rho: the radius of influence). One longer
+  // than this factor times the smaller radius exists only because the other end's radius is at
+  // least 15 times larger: the sphere of influence of an isolated point (an outlier) reaches across
+  // the cloud and joins it to every point it covers. The surface does not use such edges: through
+  // them one outlier would set the sampling density, hence the support of the weights, of all
+  // those points, and it would belong to their component. On random samplings of smooth surfaces
+  // the ratio stays below 7 (the largest among the edges of the tests' clouds), so those keep
+  // every edge.
+  static constexpr double isolation_factor = 16;
+
   Cloud_graph() = default;
 
-  // `coordinates`: 3 per point; `g`: its r-SIG (only its real edges are used)
-  Cloud_graph(std::vector<double> coordinates, const Influence_graph& g) : coordinates_(std::move(coordinates))
+  // `coordinates`: 3 per point; `g`: its r-SIG (only its real edges are used, and of those only
+  // the ones that pass the isolation test above), whose radii are 2^radius_exponent times the
+  // units of the coordinates
+  Cloud_graph(std::vector<double> coordinates, const Influence_graph& g, int radius_exponent = 0)
+    : coordinates_(std::move(coordinates))
   {
     const std::size_t n = size();
     representative_ = representatives(n, g.duplicate_groups);
     members_ = site_members(n, g.duplicate_groups);
     start_.assign(n + 1, 0);
-    const std::vector<Edge> real = g.real_edges();
+    std::vector<Edge> real = g.real_edges();
+    if(g.radius.size() == n) {
+      radius_ = g.radius;
+      for(double& r : radius_) r = std::ldexp(r, -radius_exponent);
+      const auto isolated = [&](const Edge& e) {
+        const double smaller = (std::min)(radius_[e.first], radius_[e.second]);
+        return std::sqrt(squared_distance(at(e.first), at(e.second))) > isolation_factor * smaller;
+      };
+      real.erase(std::remove_if(real.begin(), real.end(), isolated), real.end());
+    }
     for(const Edge& e : real) {
       ++start_[e.first + 1];
       ++start_[e.second + 1];
@@ -76,6 +100,14 @@ public:
   }
 
   std::size_t size() const { return coordinates_.size() / 3; }
+  // whether the radii of influence are known (a graph put together by hand may lack them), and
+  // the radius of point i: the distance to its r-th nearest other site
+  bool has_radii() const { return radius_.size() == size(); }
+  double radius(std::size_t i) const { return radius_[i]; }
+  // whether point i (its representative) has no edge
+  bool isolated(std::size_t i) const { return start_[representative_[i]] == start_[representative_[i] + 1]; }
+  // the members of the group of coincident points of representative v (v alone if it has none)
+  const std::vector<std::size_t>& members(std::size_t v) const { return members_[v]; }
   const std::vector<double>& coordinates() const { return coordinates_; }
   const double* at(std::size_t i) const { return coordinates_.data() + 3 * i; }
   std::size_t representative(std::size_t i) const { return representative_[i]; }
@@ -101,31 +133,46 @@ public:
   void geodesic_neighbors(const Geodesic_source& loc, double support, const Add& add) const
   {
     typedef Hop_reach Reach;
-    // The support holds few points: the seen ones in a short list, searched linearly (their
-    // numbers apart from their records, so that the search reads little memory).
+    // The support usually holds few points: the seen ones in a short list, searched linearly
+    // (their numbers apart from their records, so that the search reads little memory). A wide
+    // support (a large fixed bandwidth) can hold much of the cloud; past `linear_limit` entries a
+    // hash index takes over, so that a search stays near-linear in the points it sees.
+    constexpr std::size_t linear_limit = 64;
     struct Store
     {
       std::vector<std::uint32_t> vertex;
       std::vector<Hop_record> record;
+      std::unordered_map<std::uint32_t, std::uint32_t> index;
       Store()
       {
-        vertex.reserve(64);
-        record.reserve(64);
+        vertex.reserve(linear_limit);
+        record.reserve(linear_limit);
       }
       Hop_record* find(std::size_t v)
       {
-        for(std::size_t k = 0; k < vertex.size(); ++k)
-          if(vertex[k] == v) return &record[k];
-        return nullptr;
+        if(vertex.size() <= linear_limit) {
+          for(std::size_t k = 0; k < vertex.size(); ++k)
+            if(vertex[k] == v) return &record[k];
+          return nullptr;
+        }
+        const auto it = index.find(std::uint32_t(v));
+        return it == index.end() ? nullptr : &record[it->second];
       }
       Hop_record* insert(std::size_t v)
       {
         vertex.push_back(std::uint32_t(v));
         record.emplace_back();
+        if(vertex.size() > linear_limit) {
+          if(index.empty())
+            for(std::size_t k = 0; k < vertex.size(); ++k) index.emplace(vertex[k], std::uint32_t(k));
+          else
+            index.emplace(std::uint32_t(v), std::uint32_t(vertex.size() - 1));
+        }
         return &record.back();
       }
     };
-    const auto search = [&](std::size_t source, double offset, std::vector<std::pair<std::uint32_t, Reach>>& out) {
+    typedef std::vector<std::pair<std::uint32_t, Reach>> Reached;
+    const auto search = [&](std::size_t source, double offset, Reached& out) {
       Store store;
       hop_weighted_dijkstra(
         source, store,
@@ -135,30 +182,27 @@ public:
         [&](double length) { return !(length + offset > support); },
         [&](std::size_t v, const Reach& r) { out.push_back({std::uint32_t(v), r}); });
     };
-    std::vector<std::pair<std::uint32_t, Reach>> from_first, from_second;
+    Reached from_first, from_second;
     search(loc.first, loc.to_first, from_first);
     if(loc.second != loc.first) search(loc.second, loc.to_second, from_second);
     const double inf = std::numeric_limits<double>::infinity();
     const auto hop_weighted = [](const Reach& r) { return r.length * double((std::max)(std::size_t(1), r.hops)); };
     // d_geo = (1 - a)(d(p1*, p) + |p^ - p1*|) + a (d(p2*, p) + |p^ - p2*|); a point reached from one
-    // side only is taken at its distance from that side.
-    std::vector<std::pair<std::uint32_t, double>> distance;
-    for(const auto& [v, r] : from_first) distance.push_back({v, inf});
-    for(const auto& [v, r] : from_second) distance.push_back({v, inf});
-    std::sort(distance.begin(), distance.end());
-    distance.erase(std::unique(distance.begin(), distance.end(),
-                               [](const auto& a, const auto& b) { return a.first == b.first; }),
-                   distance.end());
-    const auto lookup = [](const std::vector<std::pair<std::uint32_t, Reach>>& list, std::uint32_t v) -> const Reach* {
-      for(const auto& s : list)
-        if(s.first == v) return &s.second;
-      return nullptr;
-    };
-    for(auto& [v, d] : distance) {
-      const Reach* a = lookup(from_first, v);
-      const Reach* b = lookup(from_second, v);
-      const double da = a ? hop_weighted(*a) + loc.to_first : inf, db = b ? hop_weighted(*b) + loc.to_second : inf;
-      d = (a && b) ? (1 - loc.along) * da + loc.along * db : (a ? da : db);
+    // side only is taken at its distance from that side. The two lists, sorted by vertex, are
+    // merged in one pass.
+    const auto by_vertex = [](const auto& a, const auto& b) { return a.first < b.first; };
+    std::sort(from_first.begin(), from_first.end(), by_vertex);
+    std::sort(from_second.begin(), from_second.end(), by_vertex);
+    auto a = from_first.begin(), b = from_second.begin();
+    while(a != from_first.end() || b != from_second.end()) {
+      const bool take_a = a != from_first.end() && (b == from_second.end() || a->first <= b->first);
+      const bool take_b = b != from_second.end() && (a == from_first.end() || b->first <= a->first);
+      const std::uint32_t v = take_a ? a->first : b->first;
+      const double da = take_a ? hop_weighted(a->second) + loc.to_first : inf;
+      const double db = take_b ? hop_weighted(b->second) + loc.to_second : inf;
+      const double d = (take_a && take_b) ? (1 - loc.along) * da + loc.along * db : (take_a ? da : db);
+      if(take_a) ++a;
+      if(take_b) ++b;
       if(d <= support)
         for(std::size_t member : members_[v]) add(member, d);
     }
@@ -166,11 +210,15 @@ public:
 
 
   // Hoppe's propagation of the unoriented `normal`s (3 per point, those of the representatives are
-  // read): a minimum spanning forest of the graph under the cost below (the package's one
-  // Kruskal), each tree rooted at its highest point with its normal turned upwards; each point's
-  // normal is flipped to agree with its parent's.
+  // read; a zero normal is unknown: no plane fits there): a minimum spanning forest of the graph
+  // under the cost below (the package's one Kruskal), each tree rooted at its highest point with a
+  // normal, turned upwards; each point's normal is flipped to agree with that of its nearest
+  // ancestor with a normal. Unknown normals stay zero.
   std::vector<double> oriented_normals(std::vector<double> normal) const
   {
+    const auto known = [&](std::size_t v) {
+      return normal[3 * v] != 0 || normal[3 * v + 1] != 0 || normal[3 * v + 2] != 0;
+    };
     const std::size_t n = size();
     // 1 - |n_v . n_w| as Hoppe's, plus how much the edge runs along the two normals: an edge
     // across a thin part (the two sides of an ear) joins nearly parallel normals too, and flipping
@@ -189,7 +237,10 @@ public:
           across_v += e * normal[3 * v + j];
           across_w += e * normal[3 * w + j];
         }
-        items.push_back({1 - std::abs(c) + std::abs(across_v) + std::abs(across_w), v, w, std::uint32_t(v), std::uint32_t(w)});
+        // An unknown normal costs more than any pair of known ones (at most 3), so that the tree
+        // joins the points with normals among themselves wherever the graph allows.
+        const double cost = known(v) && known(w) ? 1 - std::abs(c) + std::abs(across_v) + std::abs(across_w) : 4;
+        items.push_back({cost, v, w, std::uint32_t(v), std::uint32_t(w)});
       }
     // plain doubles: the orientation needs a forest of small cost, not an exact one; equal costs
     // are ordered by the index pair
@@ -207,10 +258,16 @@ public:
       next_to[cursor[e.second]++] = e.first;
     }
     std::vector<char> done(n, 0);
+    // guide[v]: the point whose normal v's children agree with (v itself, or v's nearest ancestor
+    // with a known normal)
+    std::vector<std::size_t> guide(n, 0);
     std::vector<std::size_t> by_height;
     for(std::size_t i = 0; i < n; ++i)
       if(representative_[i] == i) by_height.push_back(i);
+    // the highest points with a normal first: they root the trees; trees without any known normal
+    // are visited last and keep their zero normals
     std::sort(by_height.begin(), by_height.end(), [&](std::size_t a, std::size_t b) {
+      if(known(a) != known(b)) return known(a);
       return at(a)[2] != at(b)[2] ? at(a)[2] > at(b)[2] : a < b;
     });
     std::vector<std::size_t> stack;
@@ -219,18 +276,21 @@ public:
       if(normal[3 * root + 2] < 0)
         for(int k = 0; k < 3; ++k) normal[3 * root + std::size_t(k)] = -normal[3 * root + std::size_t(k)];
       done[root] = 1;
+      guide[root] = root;
       stack.push_back(root);
       while(!stack.empty()) {
         const std::size_t parent = stack.back();
         stack.pop_back();
+        const std::size_t reference = guide[parent];
         for(std::size_t k = first[parent]; k < first[parent + 1]; ++k) {
           const std::size_t v = next_to[k];
           if(done[v]) continue;
           done[v] = 1;
           double agreement = 0;
-          for(int j = 0; j < 3; ++j) agreement += normal[3 * v + std::size_t(j)] * normal[3 * parent + std::size_t(j)];
+          for(int j = 0; j < 3; ++j) agreement += normal[3 * v + std::size_t(j)] * normal[3 * reference + std::size_t(j)];
           if(agreement < 0)
             for(int j = 0; j < 3; ++j) normal[3 * v + std::size_t(j)] = -normal[3 * v + std::size_t(j)];
+          guide[v] = known(v) ? v : reference;
           stack.push_back(v);
         }
       }
@@ -247,6 +307,7 @@ private:
   std::vector<std::uint32_t> neighbor_;
   std::vector<double> length_;
   std::vector<double> longest_;                   // the longest edge at each point
+  std::vector<double> radius_;                    // the radius of influence of each point, if known
 };
 
 } // namespace internal
