@@ -135,7 +135,7 @@ public:
     if(eol == end_) {
       p_ = end_;
       line_end_ = Line_end::none;
-    } else if(cr != nullptr && cr + 1 == next_lf_) {   // CRLF: one line end
+    } else if(cr != nullptr && cr + 1 == next_lf_ && next_lf_ != end_) {   // CRLF: one line end
       p_ = next_lf_ + 1;
       line_end_ = Line_end::crlf;
     } else {

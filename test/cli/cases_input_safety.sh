@@ -21,6 +21,13 @@ case_line_endings() {
   printf '0 0\r1 0\r\n1 1\n0 1\r\r\n0.5 x\r' >bad_mixed.txt
   run gabriel bad_mixed.txt
   expect_error "bad_mixed.txt:6: " "'x'" || return
+  # A last line ended by a lone CR is the last line (the cursor once stepped past the end of
+  # the text there, and took what followed in memory for more data).
+  # With a count too large for memory, memory is reserved only for what the rest of the file can
+  # hold, which that step made unbounded.
+  printf 'OFF\r100000000000 0 0\r0 0 0\r1 0 0\r1 1 0\r0 1 0\r' >short_cr.off
+  run gabriel short_cr.off
+  expect_error "proximity_graph: short_cr.off: the file ends after 4 of the 100000000000 vertices" || return
   # The tables of the training commands too.
   printf 'x,y,label\r0,0,a\r1,0,a\r0,1,b\r1,1,b\r' >cr.csv
   printf 'x,y,label\n0,0,a\n1,0,a\n0,1,b\n1,1,b\n' >lf.csv
