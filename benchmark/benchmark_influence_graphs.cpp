@@ -14,8 +14,11 @@
 // fixed seed, so that its memory and its caches are its own.
 //
 // Usage: benchmark_influence_graphs [--quick] [--dataset NAME]... [--threads [N]] [--repeat K]
-//   datasets: uniform3_1e5 uniform3_1e6 uniform2_1e6 clustered3_1e6 (default: all four)
-//   --quick: the same kinds of data with n = 2e4 (a smoke run)
+//   datasets: uniform3_1e5 uniform3_1e6 uniform2_1e6 clustered3_1e6 outlier2_1e6_3e38
+//     outlier3_1e6_3e38 (default: all)
+//   --quick: the same kinds of data with n = 2e4 (a smoke run), the outlier at three distances:
+//     uniform3_2e4 uniform2_2e4 clustered3_2e4 outlier2_2e4_1e3 outlier2_2e4_1e12
+//     outlier2_2e4_3e38 outlier3_2e4_1e3 outlier3_2e4_1e12 outlier3_2e4_3e38
 //   --repeat K: run every measurement K times, each in a fresh child, and report the run of median
 //     wall time (`runs=K`, and the fastest and slowest wall times of the K), so that one slow moment
 //     of a shared machine does not decide a ratio (default 1)
@@ -23,7 +26,11 @@
 //     threads (default: all cores)
 //
 // The clustered set is half uniform in the unit cube, half uniform in a cube of side 1e-6 at a
-// random place inside it: a uniform grid sized for the average density is useless there.
+// random place inside it: a uniform grid sized for the average density is useless there. An
+// outlier set `outlierD_N_F` is the uniform set of its size and dimension with the last point
+// moved to (F h, ..., F h), h = n^(-1/d) the spacing of the uniform points (F = 3e38 stands for
+// 3.4e38): its bounding box is F times the others' spacing, which must not make the searches
+// slower (`ratio=outlier_vs_uniform` lines compare it with the uniform set).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -105,6 +112,7 @@ struct Dataset
   int dimension;
   std::size_t n;
   bool clustered;
+  double outlier = 0; // if not 0, every coordinate of the last point, in units of the spacing
 };
 
 constexpr double cluster_side = 1e-6;
@@ -147,6 +155,11 @@ std::vector<Point> make_points(const Dataset& d)
       pts.push_back(point(c));
     }
     std::shuffle(pts.begin(), pts.end(), rng); // input order must not give the cluster away
+  }
+  if(d.outlier != 0 && !pts.empty()) {
+    const double spacing = std::pow(double(d.n), -1.0 / D);
+    for(int j = 0; j < D; ++j) c[j] = d.outlier * spacing;
+    pts.back() = point(c);
   }
   return pts;
 }
@@ -481,10 +494,18 @@ int main(int argc, char** argv)
   const std::vector<Dataset> all = {{"uniform3_1e5", 3, 100000, false},
                                     {"uniform3_1e6", 3, 1000000, false},
                                     {"uniform2_1e6", 2, 1000000, false},
-                                    {"clustered3_1e6", 3, 1000000, true}};
+                                    {"clustered3_1e6", 3, 1000000, true},
+                                    {"outlier2_1e6_3e38", 2, 1000000, false, 3.4e38},
+                                    {"outlier3_1e6_3e38", 3, 1000000, false, 3.4e38}};
   const std::vector<Dataset> quick_sets = {{"uniform3_2e4", 3, 20000, false},
                                            {"uniform2_2e4", 2, 20000, false},
-                                           {"clustered3_2e4", 3, 20000, true}};
+                                           {"clustered3_2e4", 3, 20000, true},
+                                           {"outlier2_2e4_1e3", 2, 20000, false, 1e3},
+                                           {"outlier2_2e4_1e12", 2, 20000, false, 1e12},
+                                           {"outlier2_2e4_3e38", 2, 20000, false, 3.4e38},
+                                           {"outlier3_2e4_1e3", 3, 20000, false, 1e3},
+                                           {"outlier3_2e4_1e12", 3, 20000, false, 1e12},
+                                           {"outlier3_2e4_3e38", 3, 20000, false, 3.4e38}};
   std::vector<std::string> names;
   bool quick = false;
   int threads = 0, repeat = 1;
@@ -496,9 +517,11 @@ int main(int argc, char** argv)
       threads = int(std::max(1u, std::thread::hardware_concurrency()));
       if(i + 1 < argc && std::atoi(argv[i + 1]) > 0) threads = std::atoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: %s [--quick] [--dataset NAME]... [--threads [N]] [--repeat K]\n"
-                           "  datasets: uniform3_1e5 uniform3_1e6 uniform2_1e6 clustered3_1e6\n"
-                           "            (with --quick: uniform3_2e4 uniform2_2e4 clustered3_2e4)\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--dataset NAME]... [--threads [N]] [--repeat K]\n  datasets:", argv[0]);
+      for(const Dataset& d : all) std::fprintf(stderr, " %s", d.name.c_str());
+      std::fprintf(stderr, "\n  with --quick:");
+      for(const Dataset& d : quick_sets) std::fprintf(stderr, " %s", d.name.c_str());
+      std::fprintf(stderr, "\n");
       return 2;
     }
   }
@@ -583,16 +606,17 @@ int main(int argc, char** argv)
     std::fflush(stdout);
   }
 
-  // across datasets: clustered against uniform of the same size and dimension, and the time per
-  // point of a uniform set against a ten times larger one (flat = linear time)
+  // across datasets: clustered and with an outlier against uniform of the same size and dimension,
+  // and the time per point of a uniform set against a ten times larger one (flat = linear time)
   for(const Result& a : results) {
     for(const Result& b : results) {
       if(a.job.graph() != b.job.graph() || a.job.param != b.job.param || !a.rec.ok || !b.rec.ok) continue;
       if(a.dataset.dimension != b.dataset.dimension) continue;
-      if(a.dataset.clustered && !b.dataset.clustered && a.dataset.n == b.dataset.n)
-        print_dataset_ratio("clustered_vs_uniform", a, b);
-      if(!a.dataset.clustered && !b.dataset.clustered && a.dataset.n > b.dataset.n)
-        print_dataset_ratio("per_point_flatness", a, b);
+      const bool a_uniform = !a.dataset.clustered && a.dataset.outlier == 0;
+      const bool b_uniform = !b.dataset.clustered && b.dataset.outlier == 0;
+      if(a.dataset.clustered && b_uniform && a.dataset.n == b.dataset.n) print_dataset_ratio("clustered_vs_uniform", a, b);
+      if(a.dataset.outlier != 0 && b_uniform && a.dataset.n == b.dataset.n) print_dataset_ratio("outlier_vs_uniform", a, b);
+      if(a_uniform && b_uniform && a.dataset.n > b.dataset.n) print_dataset_ratio("per_point_flatness", a, b);
     }
   }
   return 0;

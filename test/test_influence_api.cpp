@@ -2,7 +2,8 @@
 // exact predicates on hand-checked and degenerate cases, the quartile rule, kernels of every
 // dimension, point maps, errors, the parallel path, and hop-weighted shortest paths; and two internal
 // helpers they rest on, the linear edge sort and the huge-page allocator. Equality with the exact
-// oracle on generated inputs is in test/property.
+// oracle on generated inputs is in test/property; inputs with one far outlier are checked against
+// it here.
 
 #include <CGAL/Epeck_d.h>
 #include <CGAL/Epick_d.h>
@@ -15,11 +16,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "oracle/influence_oracle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -237,6 +242,157 @@ TEST_CASE("clustered input: the kd-tree fallback gives the grid's result", "[inf
   CHECK(PG::make_r_sphere_of_influence_graph(pts, 3, PG::parameters::spatial_index(PG::Spatial_index::kd_tree)).edges == automatic);
   CHECK(PG::k_nearest_neighbors(pts, 4).neighbors ==
         PG::k_nearest_neighbors(pts, 4, PG::parameters::spatial_index(PG::Spatial_index::grid)).neighbors);
+}
+
+namespace {
+
+using Coordinates = std::vector<std::vector<double>>;
+
+template <class Point>
+std::vector<Point> to_points(const Coordinates& c)
+{
+  std::vector<Point> out;
+  for(const std::vector<double>& x : c) {
+    if constexpr(std::is_same<Point, KD::Point_d>::value) out.emplace_back(x.begin(), x.end());
+    else if constexpr(Point::Ambient_dimension::value == 2) out.emplace_back(x[0], x[1]);
+    else out.emplace_back(x[0], x[1], x[2]);
+  }
+  return out;
+}
+
+// n points of [0, scale)^d, uniform or (lattice) on the integer lattice times scale / 16, which
+// makes many ties (n at most 16^d); the spacing of uniform points is about scale n^(-1/d).
+Coordinates spread_points(int d, std::size_t n, double scale, bool lattice, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int side = int(std::ceil(std::pow(double(n), 1.0 / d)));
+  Coordinates c;
+  for(std::size_t i = 0; i < n; ++i) {
+    std::vector<double> x(static_cast<std::size_t>(d));
+    std::size_t rest = i;
+    for(double& v : x) {
+      if(lattice) {
+        v = double(rest % std::size_t(side)) * (scale / 16);
+        rest /= std::size_t(side);
+      } else v = u(rng) * scale;
+    }
+    c.push_back(x);
+  }
+  return c;
+}
+
+// Every graph of the influence family on `c` against the oracle; the spatial indices in 2D and 3D.
+template <class Point>
+void check_against_oracle(const Coordinates& c, double radius, const std::string& what)
+{
+  INFO(what);
+  const std::vector<Point> pts = to_points<Point>(c);
+  const pg_influence_oracle::Influence_oracle o(c);
+  std::vector<std::size_t> knn;
+  for(const auto& row : o.k_nearest_neighbors(4)) knn.insert(knn.end(), row.begin(), row.end());
+  std::vector<std::size_t> ncn;
+  for(const auto& row : o.nearest_centroid_neighbors(3)) ncn.insert(ncn.end(), row.begin(), row.end());
+  const Edges sig = o.sphere_of_influence_graph(1, false), rsig = o.sphere_of_influence_graph(3, true);
+  const Edges udg = o.unit_disk_graph(pg_influence_oracle::Q(radius) * pg_influence_oracle::Q(radius), false);
+  const bool grid = c.front().size() <= 3;
+  for(PG::Spatial_index index : {PG::Spatial_index::automatic, PG::Spatial_index::grid, PG::Spatial_index::kd_tree}) {
+    if(!grid && index == PG::Spatial_index::grid) continue;
+    const auto np = PG::parameters::spatial_index(index);
+    CHECK(PG::k_nearest_neighbors(pts, 4, np).neighbors == knn);
+    CHECK(PG::make_sphere_of_influence_graph(pts, np).edges == sig);
+    CHECK(PG::make_r_sphere_of_influence_graph(pts, 3, np.strict(true)).edges == rsig);
+    CHECK(PG::make_unit_disk_graph(pts, radius, np).edges == udg);
+  }
+  CHECK(PG::nearest_centroid_neighbors(pts, 3).neighbors == ncn);
+}
+
+// Spread points with one far point: on the diagonal at `far` (negative: below the others, where
+// the lower corner of the bounding box is that point).
+template <class Point>
+void check_outliers(int d, std::size_t n, unsigned seed)
+{
+  for(const bool lattice : {false, true}) {
+    const Coordinates base = spread_points(d, n, 1.0, lattice, seed);
+    const double spacing = std::pow(double(n), -1.0 / d);
+    for(const double far : {1e3 * spacing, 1e12 * spacing, 3.4e38 * spacing, 3.4e38, -1e12 * spacing, -3.4e38}) {
+      Coordinates c = base;
+      c.insert(c.begin() + std::ptrdiff_t(n / 2), std::vector<double>(std::size_t(d), far));
+      check_against_oracle<Point>(c, 1.5 * spacing,
+                                  std::to_string(d) + "D, " + (lattice ? "lattice" : "uniform") + ", outlier at " + std::to_string(far));
+    }
+  }
+}
+
+// The structure that the k-NN search of `c` builds (automatic choice).
+template <class Point>
+std::string knn_structure(const Coordinates& c)
+{
+  namespace I = PG::internal;
+  const std::vector<Point> pts = to_points<Point>(c);
+  const auto input = I::read_input_sites(pts, CGAL::parameters::default_values());
+  const I::Approximate_frame frame = I::influence_frame_of(input);
+  return I::make_influence_sites<CGAL::Sequential_tag>(input, frame, PG::Spatial_index::automatic, I::points_per_cell(8))
+    ->structure_name();
+}
+
+} // namespace
+
+TEST_CASE("one far outlier: the searches keep the uniform grid, over the bulk of the points", "[influence][outliers]")
+{
+  for(const double far : {1e3, 1e12, 3.4e38, -3.4e38}) {
+    INFO("outlier at " << far << " times the spacing");
+    Coordinates c2 = spread_points(2, 4000, 1.0, false, 41);
+    c2.insert(c2.begin() + 7, std::vector<double>(2, far / std::sqrt(4000.0)));
+    CHECK(knn_structure<K::Point_2>(c2) == "grid");
+    Coordinates c3 = spread_points(3, 4000, 1.0, false, 42);
+    c3.push_back(std::vector<double>(3, far / std::cbrt(4000.0)));
+    CHECK(knn_structure<K::Point_3>(c3) == "grid");
+  }
+  // a few far points keep the grid; more, from each of which the grid search could visit every
+  // cell, or points that are clustered, take the kd-tree
+  const Coordinates base = spread_points(2, 20000, 1.0, false, 45);
+  for(const int far_points : {16, 18}) {
+    Coordinates c2 = base;
+    for(int j = 0; j < far_points; ++j) c2.push_back({1e12 * (j + 1), -1e12 * j});
+    CHECK(knn_structure<K::Point_2>(c2) == (far_points <= 16 ? "grid" : "kd-tree"));
+  }
+  Coordinates c = spread_points(3, 2000, 1.0, false, 43);
+  const Coordinates tiny = spread_points(3, 2000, 1e-9, false, 44);
+  c.insert(c.end(), tiny.begin(), tiny.end());
+  CHECK(knn_structure<K::Point_3>(c) == "kd-tree");
+}
+
+TEST_CASE("one far outlier: the graphs equal the exact oracle", "[influence][outliers]")
+{
+  check_outliers<K::Point_2>(2, 144, 21);
+  check_outliers<K::Point_3>(3, 125, 22);
+  check_outliers<KD::Point_d>(5, 100, 23);
+}
+
+TEST_CASE("a cluster of tiny coordinates near 0 and one huge point: the graphs equal the exact oracle", "[influence][outliers]")
+{
+  for(const double tiny : {1e-30, 1e-150, 1e-300}) {
+    for(const double huge : {1e30, 3.4e38, 1e300}) {
+      Coordinates c = spread_points(2, 100, tiny, false, 31);
+      c.push_back({huge, huge});
+      check_against_oracle<K::Point_2>(c, 0.15 * tiny, "2D cluster of size " + std::to_string(tiny) + ", outlier at " + std::to_string(huge));
+      // the radius is the lattice step: lattice neighbours are at R or within a rounding of it
+      Coordinates c3 = spread_points(3, 64, tiny, true, 32);
+      c3.push_back({-huge, huge, 0});
+      check_against_oracle<K::Point_3>(c3, tiny / 16, "3D lattice of size " + std::to_string(tiny) + ", outlier at " + std::to_string(huge));
+    }
+  }
+  // an exact kernel: the conversion error of the far point's coordinates is part of the bounds
+  Coordinates c = spread_points(2, 60, 1.0, true, 33);
+  c.push_back({3.4e38, 1});
+  const pg_influence_oracle::Influence_oracle o(c);
+  std::vector<EK::Point_2> exact;
+  for(const auto& x : c) exact.emplace_back(x[0], x[1]);
+  std::vector<std::size_t> knn;
+  for(const auto& row : o.k_nearest_neighbors(4)) knn.insert(knn.end(), row.begin(), row.end());
+  CHECK(PG::k_nearest_neighbors(exact, 4).neighbors == knn);
+  CHECK(PG::make_r_sphere_of_influence_graph(exact, 2).edges == o.sphere_of_influence_graph(2, false));
 }
 
 TEST_CASE("parallel runs give the sequential result", "[influence][parallel]")

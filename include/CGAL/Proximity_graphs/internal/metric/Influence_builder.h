@@ -36,6 +36,33 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
+// D(x,a) - D(x,c) = (a - c).((a - x) + (c - x)), D the squared distance, from mapped
+// coordinates, with a bound on its error relative to |a - c| times the distances from x rather
+// than to the squared distances themselves: when x is far from a and c, their distances from it
+// agree to the last bit while this difference still tells them apart. Per coordinate, the two
+// products are off by (a - c) 2u (|a - x| + |c - x|) plus their own rounding, the sum adds
+// (d - 1) u of the terms' magnitude (u = 2^-53), and the coordinate errors e of the frame add
+// 2e |(a - x) + (c - x)| + 4e |a - c| + 8e^2.
+struct Distance_difference
+{
+  double value = 0, error = 0;
+
+  Distance_difference(const Approximate_frame& frame, const double* x, const double* a, const double* c)
+  {
+    const int d = frame.d;
+    const double e = frame.coordinate_error, u = Approximate_frame::unit;
+    double magnitude = 0, input = 0;
+    for(int k = 0; k < d; ++k) {
+      const double w = a[k] - c[k], ap = a[k] - x[k], cp = c[k] - x[k], v = ap + cp;
+      value += w * v;
+      magnitude += std::abs(w) * (std::abs(ap) + std::abs(cp));
+      input += 2 * e * std::abs(v) + 4 * e * std::abs(w) + 8 * e * e;
+    }
+    error = ((double(d) + 5) * u * 1.01 * magnitude + input * (1 + 4 * u) +
+             8 * double(d) * std::numeric_limits<double>::denorm_min()) * (1 + 4 * u);
+  }
+};
+
 // Collects the candidates for the k nearest neighbours of one point from approximate squared
 // distances, keeping every point that can still be among the k nearest once rounding is accounted
 // for, then orders them exactly. The k best so far are kept sorted (k is small); `cut()` is the
@@ -84,10 +111,11 @@ public:
   }
 
   // The k nearest of point `p`, nearest first, ties by input index: sorted by approximate distance,
-  // then every run of candidates whose distance intervals overlap is sorted by the exact comparison;
-  // outside such runs the approximate order is the true one.
-  template <class Output>
-  void finish(std::size_t p, Output& out)
+  // then every run of candidates whose distance intervals overlap is ordered by `order_run()`;
+  // outside such runs the approximate order is the true one. `point(position)` gives the mapped
+  // coordinates of a site.
+  template <class Output, class Point>
+  void finish(std::size_t p, Output& out, const Point& point)
   {
     tighten();
     std::vector<Candidate>& all = aside_;
@@ -100,15 +128,46 @@ public:
       // [begin, end): candidates each of which may be nearer than one before it in the run
       std::size_t end = begin + 1;
       while(end < m && frame_.may_be_reordered(all[end - 1].first, all[end].first)) ++end;
-      if(end - begin > 1)
-        std::sort(all.begin() + std::ptrdiff_t(begin), all.begin() + std::ptrdiff_t(end),
-                  [&](const Candidate& a, const Candidate& b) { return exact_.nearer(p, a.second, b.second); });
+      if(end - begin > 1) order_run(p, begin, end, wanted, point);
       begin = end;
     }
     for(std::size_t i = 0; i < wanted; ++i) out[i] = all[i].second;
   }
 
 private:
+  struct Keyed
+  {
+    double key, error;
+    Candidate candidate;
+  };
+
+  // Puts the nearest of the run all[begin, end) of near-ties in order in all[begin, min(end,
+  // wanted)), the later places being output by no one. The run is compared on the
+  // `Distance_difference` of every candidate a to c, the first of the run, as seen from p, and
+  // exactly where its error bound does not decide (the neighbours of a far outlier).
+  template <class Point>
+  void order_run(std::size_t p, std::size_t begin, std::size_t end, std::size_t wanted, const Point& point)
+  {
+    const double* x = point(p);
+    const double* c = point(aside_[begin].second);
+    const double u = Approximate_frame::unit;
+    keyed_.clear();
+    for(std::size_t i = begin; i < end; ++i) {
+      const Distance_difference key(frame_, x, point(aside_[i].second), c);
+      keyed_.push_back({key.value, key.error, aside_[i]});
+    }
+    const auto nearer = [&](const Keyed& a, const Keyed& b) {
+      const double difference = a.key - b.key, bound = (a.error + b.error) * (1 + 4 * u);
+      if(difference < -bound) return true;
+      if(difference > bound) return false;
+      return exact_.nearer(p, a.candidate.second, b.candidate.second);
+    };
+    const std::size_t needed = (std::min)(end, wanted) - begin;
+    if(needed < end - begin) std::partial_sort(keyed_.begin(), keyed_.begin() + std::ptrdiff_t(needed), keyed_.end(), nearer);
+    else std::sort(keyed_.begin(), keyed_.end(), nearer);
+    for(std::size_t i = begin; i < end; ++i) aside_[i] = keyed_[i - begin].candidate;
+  }
+
   void insert(const Candidate& c, std::size_t at)
   {
     while(at > 0 && c < best_[at - 1]) {
@@ -123,6 +182,7 @@ private:
   std::size_t k_, count_ = 0;
   double cut_ = std::numeric_limits<double>::infinity();
   std::vector<Candidate> best_, aside_;
+  std::vector<Keyed> keyed_;
 };
 
 // The exact predicates on sites given by their positions in a search structure: the coordinates
@@ -225,7 +285,7 @@ public:
         collector.reset();
         if(grid_) grid_->nearest(p, collector);
         else tree_->nearest(p, collector);
-        collector.finish(p, ids);
+        collector.finish(p, ids, [&](std::size_t q) { return point(q); });
         row(p, ids);
       }
     });
@@ -385,8 +445,28 @@ private:
     const double t = std::sqrt(s);
     if(frame_.lower(t) > sum_upper) return false;
     if(frame_.upper(t) < (r.lower(p) + r.lower(q)) * (1 - 4 * Approximate_frame::unit)) return true;
+    const int relative = relative_influence_test(r, p, q, t);
+    if(relative != 0) return relative > 0;
     const Comparison_result c = exact_.compare_distance_to_radius_sum(p, r.witness[p], q, r.witness[q]);
     return c == SMALLER || (c == EQUAL && !strict);
+  }
+
+  // The test d(p,q) <= r_p + r_q as d(p,q) - d(p,w) <= r_q, w the witness of p, when the distances
+  // from p cannot decide it (p far from q and w: the two distances then agree to the last bits):
+  // d(p,q) - d(p,w) = (D(p,q) - D(p,w)) / (d(p,q) + d(p,w)), the numerator computed with the key
+  // of `Knn_collector::order_run()`, whose error is relative to |q - w|. 1: an edge (also when
+  // strict), -1: none, 0: undecided. `t` is the approximate d(p,q).
+  int relative_influence_test(const Radii& r, std::size_t p, std::size_t q, double t) const
+  {
+    const double u = Approximate_frame::unit;
+    const Distance_difference key(frame_, point(p), point(q), point(r.witness[p]));
+    const double high = (key.value + key.error) * (1 + 4 * u), low = (key.value - key.error) * (1 - 4 * u);
+    if(high < 0) return 1; // d(p,q) < d(p,w) <= r_p, and r_q > 0
+    const double sum_lower = (frame_.lower(t) + frame_.lower(r.approximate[p])) * (1 - 4 * u);
+    const double sum_upper = (frame_.upper(t) + frame_.upper(r.approximate[p])) * (1 + 4 * u);
+    if(sum_lower > 0 && high / sum_lower * (1 + 4 * u) < r.lower(q) * (1 - 4 * u)) return 1;
+    if(low > 0 && low / sum_upper * (1 - 4 * u) > r.upper(q) * (1 + 4 * u)) return -1;
+    return 0;
   }
 
   // The kd-tree variant: d(p,q) <= r_p + r_q <= 2 max(r_p, r_q), so every edge is found by a range

@@ -128,7 +128,7 @@ Influence_graph r_sphere_of_influence_graph(const PointRange& points, std::size_
   if(input.size() < r + 1)
     throw Invalid_input("the " + std::to_string(r) + "-sphere-of-influence graph needs at least " + std::to_string(r + 1) +
                         " distinct points, there are " + std::to_string(input.size()));
-  const Approximate_frame frame = frame_of(input);
+  const Approximate_frame frame = influence_frame_of(input);
   const auto sites_pointer = make_influence_sites<ConcurrencyTag>(input, frame, spatial_index_of(np), points_per_cell(r));
   const auto& sites = *sites_pointer;
   Huge_page_vector<std::uint32_t> witness(sites.size());
@@ -161,7 +161,7 @@ Edge_list unit_disk_graph(const PointRange& points, const Radius& radius_value, 
   g.number_of_points = input.number_of_points;
   g.duplicate_groups = input.duplicate_groups;
   if(input.size() < 2) return g;
-  const Approximate_frame frame = frame_of(input);
+  const Approximate_frame frame = influence_frame_of(input);
   const std::pair<double, double> r = radius_in_frame(frame, bounds);
   const auto sites = make_unit_disk_sites<ConcurrencyTag>(input, frame, r.second, spatial_index_of(np));
   g.edges = sorted_input_edges<ConcurrencyTag>(sites->disk_edges(radius, r.first, r.second, strict_of(np)), sites->input_index());
@@ -176,7 +176,7 @@ Nearest_neighbor_lists k_nearest_neighbors(const PointRange& points, std::size_t
   if(input.size() <= k)
     throw Invalid_input("the " + std::to_string(k) + " nearest neighbours need at least " + std::to_string(k + 1) +
                         " distinct points, there are " + std::to_string(input.size()));
-  const Approximate_frame frame = frame_of(input);
+  const Approximate_frame frame = influence_frame_of(input);
   const auto sites = make_influence_sites<ConcurrencyTag>(input, frame, spatial_index_of(np), points_per_cell(k));
   Nearest_neighbor_lists lists;
   lists.number_of_points = input.number_of_points;

@@ -23,27 +23,42 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
-// A uniform grid of cubic cells over approximate coordinates in [0,1]^d, d = 2 or 3, with the
-// points stored cell by cell (cell-major order: a point's position in the grid is its position in
-// `points()`). Cells on the border of the grid extend to infinity, so a point rounded slightly
-// outside the box still belongs to a cell and the distance bounds below stay lower bounds.
+// A uniform grid of cubic cells over approximate coordinates in a box of extents at most about 1
+// (the lower corner `corner`), d = 2 or 3, with the points stored cell by cell (cell-major order:
+// a point's position in the grid is its position in `points()`). Cells on the border of the grid
+// extend to infinity, so a point outside the box (rounded slightly outside, or far from a box
+// that holds the bulk of the points) still belongs to a cell. Cells are found from coordinates
+// relative to the corner, t = x - corner, rounded relative to themselves; `margin(t)` covers that,
+// for t in the box and beyond, and the rounding of the cell boundaries, so the gaps below are
+// lower bounds of the distances to the points of the cells whatever error bound the caller's
+// frame has.
 class Point_grid
 {
 public:
   typedef std::uint32_t Id;
 
   // Buckets the points 0..n-1, whose coordinates are `coordinate(i, k)`, into cells of width
-  // `side`; the number of cells along axis k is ceil(extent[k] / side), at least 1. If the mean
-  // population of a point's cell (see `mean_cell_population()`) exceeds `population_limit`, the
-  // points are counted only: `complete()` is false and the grid holds no points.
+  // `side` from `corner`; the number of cells along axis k is ceil(extent[k] / side), at least 1.
+  // If the mean population of a point's cell (see `mean_cell_population()`) exceeds
+  // `population_limit`, the points are counted only: `complete()` is false and the grid holds no
+  // points.
   template <class Coordinate>
-  Point_grid(int d, std::size_t n, const Coordinate& coordinate, const std::vector<double>& extent, double side,
-             double population_limit = std::numeric_limits<double>::infinity())
+  Point_grid(int d, std::size_t n, const Coordinate& coordinate, const std::vector<double>& corner,
+             const std::vector<double>& extent, double side, double population_limit = std::numeric_limits<double>::infinity())
     : d_(d), side_(side), inverse_side_(1 / side)
   {
     dims_ = {1, 1, 1};
-    for(int k = 0; k < d_; ++k)
-      dims_[std::size_t(k)] = int((std::max)(1.0, (std::min)(std::ceil(extent[std::size_t(k)] * inverse_side_), 1e6)));
+    corner_ = {0, 0, 0};
+    double reach = 0; // the largest |x - corner| and cell boundary
+    for(int k = 0; k < d_; ++k) {
+      const std::size_t kk = std::size_t(k);
+      dims_[kk] = int((std::max)(1.0, (std::min)(std::ceil(extent[kk] * inverse_side_), 1e6)));
+      corner_[kk] = corner[kk];
+      reach = (std::max)(reach, (std::max)(extent[kk], dims_[kk] * side_));
+    }
+    // inside the box, x - corner, c * side, x * (1 / side) and a gap are each rounded by at most
+    // 2^-53 of reach; `margin()` adds the rounding of a relative coordinate beyond it
+    slack_ = 8 * std::numeric_limits<double>::epsilon() * reach + std::numeric_limits<double>::denorm_min();
     const std::size_t cells = number_of_cells();
     Huge_page_vector<std::uint32_t> cell(n);
     start_.assign(cells + 1, 0);
@@ -106,16 +121,17 @@ public:
   double mean_cell_population() const { return population_; }
   bool complete() const { return complete_; }
 
-  int coordinate_cell(double x, int k) const
+  // The cell along axis k of relative coordinate t = x - corner[k].
+  int coordinate_cell(double t, int k) const
   {
-    const double c = std::floor(x * inverse_side_);
+    const double c = std::floor(t * inverse_side_);
     if(!(c > 0)) return 0;
     return c >= double(dims_[std::size_t(k)] - 1) ? dims_[std::size_t(k)] - 1 : int(c);
   }
   std::array<int, 3> cell_of(const double* x) const
   {
     std::array<int, 3> c = {0, 0, 0};
-    for(int k = 0; k < d_; ++k) c[std::size_t(k)] = coordinate_cell(x[k], k);
+    for(int k = 0; k < d_; ++k) c[std::size_t(k)] = coordinate_cell(relative(x, k), k);
     return c;
   }
   std::size_t cell_index(const std::array<int, 3>& c) const
@@ -170,12 +186,19 @@ private:
     return s;
   }
 
-  // Squared distance from x to the slab of cells [lo, hi] along axis k (unbounded at the borders).
+  double relative(const double* x, int k) const { return x[k] - corner_[std::size_t(k)]; }
+  // A bound on the rounding of a gap or of a cell boundary from a relative coordinate of magnitude
+  // at most |t| (a query far outside the box rounds relative to its own distance).
+  double margin(double t) const { return slack_ + 8 * std::numeric_limits<double>::epsilon() * std::abs(t); }
+
+  // A lower bound of the distance from x to the slab of cells [lo, hi] along axis k (unbounded at
+  // the borders).
   double axis_gap(const double* x, int k, int lo, int hi) const
   {
     const std::size_t kk = std::size_t(k);
-    if(lo > 0 && x[k] < lo * side_) return lo * side_ - x[k];
-    if(hi < dims_[kk] - 1 && x[k] > (hi + 1) * side_) return x[k] - (hi + 1) * side_;
+    const double t = relative(x, k);
+    if(lo > 0 && t < lo * side_) return (std::max)(0.0, lo * side_ - t - margin(t));
+    if(hi < dims_[kk] - 1 && t > (hi + 1) * side_) return (std::max)(0.0, t - (hi + 1) * side_ - margin(t));
     return 0;
   }
 
@@ -193,8 +216,9 @@ private:
     const double r = std::sqrt(bound) * (1 + 4 * std::numeric_limits<double>::epsilon());
     std::array<int, 3> lo = {0, 0, 0}, hi = {0, 0, 0};
     for(int k = 0; k < D; ++k) {
-      lo[std::size_t(k)] = coordinate_cell(x[k] - r, k);
-      hi[std::size_t(k)] = coordinate_cell(x[k] + r, k);
+      const double t = relative(x, k), m = margin(std::abs(t) + r);
+      lo[std::size_t(k)] = coordinate_cell(t - r - m, k);
+      hi[std::size_t(k)] = coordinate_cell(t + r + m, k);
     }
     const double slack = 1 - 16 * std::numeric_limits<double>::epsilon();
     for(int z = lo[2]; z <= hi[2]; ++z) {
@@ -255,8 +279,9 @@ private:
       double gap = std::numeric_limits<double>::infinity();
       for(int k = 0; k < D; ++k) {
         const std::size_t kk = std::size_t(k);
-        if(lo[kk] > 0) gap = (std::min)(gap, x[k] - lo[kk] * side_);
-        if(hi[kk] < dims_[kk] - 1) gap = (std::min)(gap, (hi[kk] + 1) * side_ - x[k]);
+        const double t = relative(x, k);
+        if(lo[kk] > 0) gap = (std::min)(gap, t - lo[kk] * side_ - margin(t));
+        if(hi[kk] < dims_[kk] - 1) gap = (std::min)(gap, (hi[kk] + 1) * side_ - t - margin(t));
       }
       gap = (std::max)(0.0, gap);
       if(collector.full() && gap * gap * slack > collector.cut()) return;
@@ -265,9 +290,11 @@ private:
 
   int d_;
   double side_, inverse_side_;
+  double slack_ = 0;
   double population_ = 0;
   bool complete_ = true;
   std::array<int, 3> dims_;
+  std::array<double, 3> corner_;
   Huge_page_vector<std::uint32_t> start_;
   Huge_page_vector<Id> order_;
   Huge_page_vector<double> points_;

@@ -38,8 +38,8 @@ public:
   };
 
   // Whether cells of width `side` over a box of the given extents keep their integer coordinates
-  // below 2^30 along every axis (so that they fit `Index` and `floor(x / side)` is off by at most
-  // 2^-22 of a cell).
+  // below 2^30 along every axis (so that they fit `Index` and `floor((x - corner) / side)` is off
+  // by at most 2^-22 of a cell: x - corner is rounded by at most 2^-53 of the extent).
   static bool fits(int d, const std::vector<double>& extent, double side)
   {
     for(int k = 0; k < d; ++k)
@@ -47,8 +47,10 @@ public:
     return side > 0;
   }
 
+  // The grid of the points 0..n-1, whose coordinates are `coordinate(i, k)`, in a box whose lower
+  // corner is `corner`.
   template <class Coordinate>
-  Sparse_grid(int d, std::size_t n, const Coordinate& coordinate, double side)
+  Sparse_grid(int d, std::size_t n, const Coordinate& coordinate, const std::vector<double>& corner, double side)
     : d_(d), side_(side), inverse_side_(1 / side)
   {
     struct Entry
@@ -59,7 +61,8 @@ public:
     Huge_page_vector<Entry> entries(n);
     for(std::size_t i = 0; i < n; ++i) {
       entries[i].c = {0, 0, 0};
-      for(int k = 0; k < d_; ++k) entries[i].c[std::size_t(k)] = Index(std::floor(coordinate(i, k) * inverse_side_));
+      for(int k = 0; k < d_; ++k)
+        entries[i].c[std::size_t(k)] = Index(std::floor((coordinate(i, k) - corner[std::size_t(k)]) * inverse_side_));
       entries[i].id = Id(i);
     }
     std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
