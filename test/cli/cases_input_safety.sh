@@ -130,24 +130,29 @@ case_input_directory() {
 }
 
 # A file cut short while it is read is reported (or read whole before the cut), never a crash.
+# The cut is made as soon as the program has the file open, which it reads for tens of
+# milliseconds (48 MB).
 case_input_truncated_while_read() {
-  awk 'BEGIN { srand(11); for (i = 0; i < 400000; ++i) printf "%.17g %.17g\n", rand(), rand() }' >master.txt
-  local delay shrank=0
-  for delay in 0 0.001 0.002 0.003 0.005; do
+  awk 'BEGIN { srand(11); for (i = 0; i < 1200000; ++i) printf "%.17g %.17g\n", rand(), rand() }' >master.txt
+  local size attempt shrank=0
+  size=$(stat -c %s master.txt)
+  for attempt in 1 2 3 4 5; do
     cp master.txt shrinking.txt
     "$PG" mst -q shrinking.txt >out 2>err &
-    local pid=$!
-    sleep "$delay"
+    local pid=$! i
+    for i in $(seq 5000); do
+      ls -l /proc/$pid/fd 2>/dev/null | grep -q shrinking.txt && break
+      kill -0 "$pid" 2>/dev/null || break
+    done
     : >shrinking.txt
     wait "$pid"
     rc=$?
     case $rc in
       0) ;;
-      2) grep -q "shrank\|no points\|need" err || { fail "delay $delay: unexpected message"; return; } ;;
-      *) fail "delay $delay: exit status $rc (killed by a signal?)"; return ;;
+      2) grep -q "shrank\|no points" err || { fail "attempt $attempt: unexpected message"; return; } ;;
+      *) fail "attempt $attempt: exit status $rc (killed by a signal?)"; return ;;
     esac
-    grep -q "shrank from 16000530 to [0-9]* bytes while it was read" err && shrank=1
+    grep -q "shrank from $size to [0-9]* bytes while it was read" err && shrank=1
   done
-  # Reading 16 MB takes longer than the shortest delays: at least one cut falls within it.
   [ "$shrank" -eq 1 ] || fail "no run reported the file that shrank"
 }
