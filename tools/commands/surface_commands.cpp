@@ -183,6 +183,15 @@ Raw_points<double> read_points(const std::string& path, const std::vector<int>& 
   return raw;
 }
 
+// What is wrong with a normal or a ray direction (x, y, z), or nullptr: any nonzero finite vector
+// will do, however long or short, since the library scales it to unit length.
+const char* direction_problem(const double* v)
+{
+  if(!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]))) return "is not finite";
+  if(v[0] == 0 && v[1] == 0 && v[2] == 0) return "is zero";
+  return nullptr;
+}
+
 std::unique_ptr<Surface> make_surface(const Surface_command_options& o, Progress& progress)
 {
   progress.phase(("reading " + display_name(o.inputs[0])).c_str());
@@ -193,10 +202,9 @@ std::unique_ptr<Surface> make_surface(const Surface_command_options& o, Progress
   for(std::size_t i = 0; i < cloud.size(); ++i) {
     const double* c = cloud.coordinates.data() + d * i;
     points.push_back({Point_3(c[0], c[1], c[2]), d == 6 ? Vector_3(c[3], c[4], c[5]) : Vector_3(0, 0, 0)});
-    // Any other normal will do, however long or short: the library scales it to unit length.
-    if(d == 6 && !(std::isfinite(c[3]) && std::isfinite(c[4]) && std::isfinite(c[5])))
-      throw Cli_error(name, cloud.line_of(i), "the normal is not finite");
-    if(d == 6 && c[3] == 0 && c[4] == 0 && c[5] == 0) throw Cli_error(name, cloud.line_of(i), "the normal is zero");
+    if(d == 6)
+      if(const char* problem = direction_problem(c + 3))
+        throw Cli_error(name, cloud.line_of(i), std::string("the normal ") + problem);
   }
   progress.phase("building the surface");
   const CGAL::First_of_pair_property_map<std::pair<Point_3, Vector_3>> point_map;
@@ -271,12 +279,9 @@ int run_queries(const Surface_command_options& o, const Surface& surface, Progre
   Query_warnings warnings(name, progress);
   // Every ray is checked before any output, so that a bad one leaves no partial output behind.
   if(rays)
-    for(std::size_t i = 0; i < n; ++i) {
-      const double* c = queries.coordinates.data() + d * i;
-      if(!(std::isfinite(c[3]) && std::isfinite(c[4]) && std::isfinite(c[5])))
-        throw Cli_error(name, queries.line_of(i), "the ray's direction is not finite");
-      if(c[3] == 0 && c[4] == 0 && c[5] == 0) throw Cli_error(name, queries.line_of(i), "the ray's direction is zero");
-    }
+    for(std::size_t i = 0; i < n; ++i)
+      if(const char* problem = direction_problem(queries.coordinates.data() + d * i + 3))
+        throw Cli_error(name, queries.line_of(i), std::string("the ray's direction ") + problem);
   write_output(o.output, [&](Writer& w) {
     for(std::size_t i = 0; i < n; ++i) {
       const double* c = queries.coordinates.data() + d * i;
