@@ -39,8 +39,8 @@ inline std::string display_name(const std::string& path)
 class Input_text
 {
 public:
-  // `progress` is kept for the callers' sake: reading is not reported, parsing is.
-  Input_text(const std::string& path, Progress* /*progress*/ = nullptr)
+  // Reading is not reported as progress (it is short next to parsing, which is).
+  explicit Input_text(const std::string& path)
   {
     const std::string name = display_name(path);
     int fd = STDIN_FILENO;

@@ -816,7 +816,7 @@ inline Raw_points<double> read_mesh_points(const std::string& path, Progress* pr
   const bool ply = has_extension(path, ".ply");
   if(!ply && !has_extension(path, ".off"))
     throw Cli_error(name, 0, "not a .ply or .off file");
-  Input_text text(path, progress);
+  Input_text text(path);
   return ply ? internal::mesh_io::parse_ply(text.view(), name, progress)
              : internal::mesh_io::parse_off(text.view(), name, progress);
 }

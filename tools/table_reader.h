@@ -614,7 +614,7 @@ inline Labelled_table parse_query_table(std::string_view text, const std::string
 // Reads a TRAIN table from a file ("-" for standard input).
 inline Labelled_table read_training_table(const std::string& path, const Table_options& options = Table_options())
 {
-  Input_text text(path, nullptr);
+  Input_text text(path);
   return parse_training_table(text.view(), display_name(path), options);
 }
 
@@ -622,7 +622,7 @@ inline Labelled_table read_training_table(const std::string& path, const Table_o
 inline Labelled_table read_query_table(const std::string& path, const Labelled_table& training,
                                        const Table_options& options = Table_options())
 {
-  Input_text text(path, nullptr);
+  Input_text text(path);
   return parse_query_table(text.view(), display_name(path), training, options);
 }
 

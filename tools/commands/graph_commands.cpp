@@ -284,7 +284,7 @@ int run(const Graph_command_line& o, Parser parser, Progress& progress)
     raw.coordinates.reserve(mesh.coordinates.size());
     for(double x : mesh.coordinates) raw.coordinates.push_back(Number(x));
   } else {
-    Input_text text(o.input, &progress);
+    Input_text text(o.input);
     raw = parse_point_text<Number>(text.view(), name, dims, parser,
                                    [&](std::string_view t, Parse_status st) { return token_hint(t, st, o.exact_input); },
                                    &progress);

@@ -168,7 +168,7 @@ Raw_points<double> read_points(const std::string& path, const std::vector<int>& 
   dims.min = allowed.front();
   dims.max = allowed.back();
   dims.graph = what;
-  Input_text text(path, &progress);
+  Input_text text(path);
   Raw_points<double> raw = parse_point_text<double>(
     text.view(), name, dims, [](std::string_view t, double& v) { return parse_double(t, v); },
     [](std::string_view, Parse_status) { return std::string(); }, &progress);
