@@ -51,3 +51,9 @@ if(PCL_FOUND)
 else()
   message(STATUS "PCL not found: evaluate_surface_scans runs without its PCL moving least squares baseline")
 endif()
+
+# The point-cloud surface: accuracy and reliability of projection() for queries off the sampled surface
+# (noisy sphere, torus and Stanford bunny, and held-out ellipsoid and small sphere) against the exact surfaces.
+add_executable(evaluate_projection evaluate_projection.cpp)
+target_link_libraries(evaluate_projection PRIVATE Proximity_graphs)
+target_compile_definitions(evaluate_projection PRIVATE PG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -386,11 +386,12 @@ TEST_CASE("surface: geodesic weights leave the cavity of a folded sheet empty", 
                      << found[0].on_wall << " on a wall, " << found[0].between << " between");
   INFO("geodesic: " << found[1].sign_changes << " columns with sign changes, min |f| " << found[1].smallest << ", "
                     << found[1].on_wall << " on a wall, " << found[1].between << " between");
-  // Euclidean weights average both walls: a false surface runs through the cavity.
+  // Euclidean weights average both walls: a false surface runs through the cavity. The projections
+  // start on the tangent plane of the nearest wall, whose fit holds: they reach the walls (none lands
+  // between them, 390 of 400 on a wall).
   CHECK(found[0].sign_changes >= 300);
   CHECK(found[0].near_zero >= 150);
-  CHECK(found[0].between >= 20);
-  CHECK(found[0].on_wall < 300);
+  CHECK(found[0].between == 0);
   // Geodesic weights: f keeps its sign and stays at least the distance to the nearer wall, about.
   CHECK(found[1].sign_changes == 0);
   CHECK(found[1].smallest > 0.15 * gap);
@@ -593,7 +594,7 @@ TEST_CASE("surface: a far outlier is a component of its own and changes nothing 
       CHECK(std::isnan(at_outlier.value));
       const auto from_outlier = surface.projection(Point_3(cloud.back().x() + 0.5 * far * spacing, 0, 0));
       CHECK_FALSE(from_outlier.point);
-      CHECK(from_outlier.failure == PG::Projection_failure::no_plane);
+      CHECK(from_outlier.status == PG::Projection_status::no_support);
       // Rays near the sphere hit it where they did, and a ray that misses ends although the box now
       // reaches the outlier.
       const std::optional<Point_3> hit = surface.intersect(PG::Point_set_surface_3<>::Ray_3(Point_3(0, 0, 3), Point_3(0, 0, 0)));
@@ -609,7 +610,8 @@ TEST_CASE("surface: a collinear cloud fits no plane anywhere", "[surface][faults
   std::vector<Point_3> line;
   for(int i = 0; i < 60; ++i) line.emplace_back(0.1 * i, 0.05 * i, -0.02 * i);
   // Near the line and away from it; away from it, the Euclidean weights reach the nearest point
-  // alone (the geodesic ones its neighbours along the line).
+  // alone (the geodesic ones, whose reach grows with the distance to the graph, its neighbours along
+  // the line), and the last query is outside the domain of the projection.
   const Point_3 queries[] = {Point_3(1, 0.5, 0), Point_3(2.5, 1.25, -0.49), Point_3(0.3, 0.2, 0.5), Point_3(9, 9, 9)};
   for(PG::Surface_distance distance : {PG::Surface_distance::geodesic, PG::Surface_distance::euclidean}) {
     PG::Point_set_surface_options o;
@@ -626,8 +628,12 @@ TEST_CASE("surface: a collinear cloud fits no plane anywhere", "[surface][faults
       CHECK(std::isnan(surface(q)));
       const auto p = surface.projection(q);
       CHECK_FALSE(p.point);
-      CHECK(p.failure == PG::Projection_failure::no_plane);
-      CHECK(p.fit == expected);
+      if(&q == queries + 3) {
+        CHECK(p.status == PG::Projection_status::outside_domain);
+      } else {
+        CHECK(p.status == PG::Projection_status::no_support);
+        CHECK(p.fit == expected);
+      }
       CHECK_FALSE(surface.project(q));
     }
     CHECK_FALSE(surface.intersect(PG::Point_set_surface_3<>::Ray_3(Point_3(1, 0.5, 3), Point_3(1, 0.5, -3))));
@@ -649,7 +655,7 @@ TEST_CASE("surface: a collinear cloud fits no plane anywhere", "[surface][faults
   const auto e = oriented.evaluate(Point_3(1, 0.5, 0));
   CHECK(e.fit == PG::Surface_fit::line);
   CHECK(std::isfinite(e.value));
-  CHECK(oriented.projection(Point_3(1, 0.5, 0)).failure == PG::Projection_failure::no_plane);
+  CHECK(oriented.projection(Point_3(1, 0.5, 0)).status == PG::Projection_status::no_support);
 }
 
 TEST_CASE("surface: neighbourhoods that fit no plane in a coplanar cloud", "[surface][faults]")
@@ -669,8 +675,9 @@ TEST_CASE("surface: neighbourhoods that fit no plane in a coplanar cloud", "[sur
   CHECK(std::abs(centre.value) == Approx(0.01).epsilon(1e-9));
   const auto arm = surface.evaluate(Point_3(0.01, 1.7, 0.001));
   CHECK(arm.fit == PG::Surface_fit::line);
-  CHECK(surface.projection(Point_3(0.01, 1.7, 0.001)).failure == PG::Projection_failure::no_plane);
-  // Coincident points count as one: many points at one place fit no plane either.
+  CHECK(surface.projection(Point_3(0.01, 1.7, 0.001)).status == PG::Projection_status::no_support);
+  // Coincident points count as one: many points at one place fit no plane either. Their graph
+  // neighbourhood spans the plane x = 0, so they have an oriented normal, which gives f its value.
   std::vector<Point_3> heap(12, Point_3(0, 0, 0));
   for(const Point_3& p : {Point_3(0, 1, 0), Point_3(0, 0, 1), Point_3(0, 1, 1), Point_3(0, 2, 1)}) heap.push_back(p);
   o.bandwidth = 0.01;
@@ -678,7 +685,9 @@ TEST_CASE("surface: neighbourhoods that fit no plane in a coplanar cloud", "[sur
   const auto e = coincident.evaluate(Point_3(0.001, 0, 0));
   CHECK(e.support == 12);
   CHECK(e.fit == PG::Surface_fit::point);
-  CHECK(std::isnan(e.value));
+  CHECK(std::abs(e.value) == Approx(0.001).epsilon(1e-9));
+  CHECK(std::abs(e.normal.x()) == Approx(1).epsilon(1e-9));
+  CHECK(coincident.projection(Point_3(0.001, 0, 0)).status == PG::Projection_status::no_support);
 }
 
 TEST_CASE("surface: tiny and huge coplanar clouds are fitted as a unit one", "[surface][faults]")

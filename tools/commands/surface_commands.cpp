@@ -62,6 +62,7 @@ struct Surface_command_options
   std::vector<std::string> inputs;
   std::string output;
   bool quiet = false;
+  bool status = false; // project: append the status word to each line
 };
 
 const std::pair<const char*, Command> command_names[] = {
@@ -79,7 +80,7 @@ const std::vector<Option>& options_of(Command c)
 {
   static const std::vector<Option> surface = {
     {"--distance", nullptr, "euclidean|geodesic",
-     "how the weights measure distance (geodesic: along\nthe graph, hop-weighted; the default)"},
+     "how the weights measure distance (geodesic: from the\nquery's foot, separated along the graph; the default)"},
     {"--kernel", nullptr, "gaussian|cubic|tricube|wendland", "the weight function (gaussian)"},
     {"--r", nullptr, "K", "r of the r-sphere-of-influence graph (3)"},
     {"--eta", nullptr, "E", "scale of the automatic bandwidth (3)"},
@@ -94,6 +95,9 @@ const std::vector<Option>& options_of(Command c)
   static const std::vector<Option> output = {{"--output", "-o", "FILE", "write to FILE instead of standard output"}};
   static const std::vector<Option> mesh_output = {{"--output", "-o", "FILE", "the mesh file, .off or .ply (required)"}};
   static const std::vector<Option> quiet = {{"--quiet", "-q", nullptr, "no progress or summary on stderr"}};
+  static const std::vector<Option> status = {
+    {"--status", nullptr, nullptr,
+     "append how each projection ended: converged,\noutside-domain, no-support, outside-boundary or\nno-convergence"}};
   static const std::vector<Option> quiet_queries = {
     {"--quiet", "-q", nullptr, "no progress or summary on stderr (the warnings\nabout queries stay)"}};
   static const auto joined = [](std::vector<std::vector<Option>> parts) {
@@ -102,8 +106,9 @@ const std::vector<Option>& options_of(Command c)
     return all;
   };
   static const std::vector<Option> queries = joined({surface, output, quiet_queries}),
+                                   projections = joined({surface, status, output, quiet_queries}),
                                    meshing = joined({surface, mesh, mesh_output, quiet});
-  return c == Command::mesh ? meshing : queries;
+  return c == Command::mesh ? meshing : (c == Command::project ? projections : queries);
 }
 
 Surface_command_options parse_arguments(int argc, char** argv)
@@ -143,6 +148,7 @@ Surface_command_options parse_arguments(int argc, char** argv)
     }
     else if(a == "--output") o.output = v;
     else if(a == "--quiet") o.quiet = true;
+    else if(a == "--status") o.status = true;
   });
   const std::size_t wanted = o.command == Command::mesh ? 1 : 2;
   if(o.inputs.size() != wanted)
@@ -258,13 +264,26 @@ private:
   std::size_t count_ = 0;
 };
 
-void write_point(Writer& w, const std::optional<Point_3>& p)
+void write_point(Writer& w, const std::optional<Point_3>& p, const char* status = nullptr)
 {
-  if(!p) {
-    w << "nan nan nan\n";
-    return;
+  if(!p)
+    w << "nan nan nan";
+  else
+    w << p->x() << ' ' << p->y() << ' ' << p->z();
+  if(status != nullptr) w << ' ' << status;
+  w << '\n';
+}
+
+const char* status_word(PG::Projection_status s)
+{
+  switch(s) {
+    case PG::Projection_status::converged: return "converged";
+    case PG::Projection_status::outside_domain: return "outside-domain";
+    case PG::Projection_status::no_support: return "no-support";
+    case PG::Projection_status::outside_boundary: return "outside-boundary";
+    case PG::Projection_status::no_convergence: return "no-convergence";
   }
-  w << p->x() << ' ' << p->y() << ' ' << p->z() << '\n';
+  return "";
 }
 
 int run_queries(const Surface_command_options& o, const Surface& surface, Progress& progress)
@@ -299,10 +318,10 @@ int run_queries(const Surface_command_options& o, const Surface& surface, Progre
       } else if(o.command == Command::project) {
         const Surface::Projection p = surface.projection(x);
         failed += !p.point;
-        if(p.failure == PG::Projection_failure::no_plane)
+        if(p.status == PG::Projection_status::no_support)
           warnings.add(queries.line_of(i), "no plane fits the cloud on the way from this query to the surface (" +
                                              no_plane_reason(p.fit) + "): not projected (nan nan nan)");
-        write_point(w, p.point);
+        write_point(w, p.point, o.status ? status_word(p.status) : nullptr);
       } else {
         // (not a Ray_3: its second point would lose a direction much shorter than the source's coordinates)
         const std::optional<Point_3> p = surface.intersect(x, Vector_3(c[3], c[4], c[5]));
@@ -399,9 +418,11 @@ std::string surface_command_help(std::string_view name)
     case Command::project:
       h = "Usage: proximity_graph project [options] CLOUD QUERIES\n\n"
           "Prints each query point (x y z per line) projected onto the surface, 'x y z',\n"
-          "or 'nan nan nan' where that fails or falls outside a detected boundary; where\n"
-          "it fails because no plane fits the cloud on the way, a warning on stderr names\n"
-          "the query's line.\n";
+          "or 'nan nan nan' where that fails: the query is more than 5 local spacings from\n"
+          "the cloud, the point found is outside a detected boundary, or the steps do not\n"
+          "converge; where it fails because no plane fits the cloud on the way, a warning\n"
+          "on stderr names the query's line. With --status each line ends with how the\n"
+          "projection ended.\n";
       break;
     case Command::intersect:
       h = "Usage: proximity_graph intersect [options] CLOUD RAYS\n\n"

@@ -12,8 +12,10 @@
 #include <CGAL/Proximity_graphs/internal/input/Point_range.h>
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/surface/Cloud_graph.h>
+#include <CGAL/Proximity_graphs/internal/surface/Geodesic_search.h>
+#include <CGAL/Proximity_graphs/internal/surface/Point_fits.h>
+#include <CGAL/Proximity_graphs/internal/surface/Spatial_order.h>
 #include <CGAL/Proximity_graphs/internal/surface/Unit_vector.h>
-#include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
 
@@ -46,7 +48,8 @@ How the weight of a cloud point for a location x is measured.
 enum class Surface_distance
 {
   euclidean, ///< the distance from x
-  geodesic   ///< along the r-sphere-of-influence graph: hop-weighted path lengths from x's nearest edge
+  geodesic   ///< from x's foot on the tangent plane of its nearest cloud point, and at least half the length
+             ///< of the path along the r-sphere-of-influence graph (manual, section "What the Graph Does")
 };
 
 /*!
@@ -65,14 +68,16 @@ enum class Surface_fit
 
 /*!
 \ingroup PkgProximityGraphsRef
-Why `Point_set_surface_3::projection()` found no point.
+How `Point_set_surface_3::projection()` ended (manual, section "Projection").
 */
-enum class Projection_failure
+enum class Projection_status
 {
-  none,             ///< a point was found
-  no_plane,         ///< a location on the way has no fitted plane (see `Surface_fit`)
-  outside_boundary, ///< a location on the way is past a detected boundary
-  no_convergence    ///< the steps did not settle within the number of iterations allowed
+  converged,        ///< a point of the surface was found and passed the convergence test
+  outside_domain,   ///< the query is farther than 5 local spacings from its nearest cloud point
+  no_support,       ///< a location on the way has no fitted plane (see `Surface_fit`), or its nearest
+                    ///< cloud point is isolated
+  outside_boundary, ///< the point reached is past a detected boundary
+  no_convergence    ///< the steps did not settle, or the point they settled on failed the geometric check
 };
 
 /*!
@@ -116,10 +121,14 @@ The r-sphere-of-influence graph of the cloud serves three purposes. The nearest 
 \f$ p_1^* p_2^* \f$) locate x on the cloud. The sampling density there,
 \f$ r(x) \f$, interpolates the longest edge lengths at \f$ p_1^* \f$ and \f$ p_2^* \f$ (divided by r); the
 automatic bandwidth makes a point at distance \f$ \eta\, r(x) \f$ get the weight
-\f$ \theta_\varepsilon \f$. With geodesic distances the distance to a cloud point p is the
-hop-weighted shortest-path distance from \f$ p_1^* \f$ and \f$ p_2^* \f$ (path length times number of edges),
-interpolated along the edge, so that points close in space but far along the cloud (the other side
-of a thin sheet, the far wall of a cavity) get little weight. With boundary detection, a location
+\f$ \theta_\varepsilon \f$. With geodesic distances the weights are measured from the anchor
+\f$ x_t \f$, the foot of x on the tangent plane of \f$ p_1^* \f$ (the plane of its graph neighbourhood),
+and the distance to a cloud point p is the larger of \f$ \|x_t - p\| \f$ and half the length of the
+shortest graph path from \f$ x_t \f$ through \f$ p_1^* \f$ or \f$ p_2^* \f$ to p within the support:
+on one sheet that is the Euclidean distance from \f$ x_t \f$, while points close in space but far
+along the cloud (the other side of a thin sheet, the far wall of a cavity) get little weight; and
+since the weights depend on \f$ x_t \f$ only, f is defined as far from the cloud as the
+Euclidean one of the foot, which makes projections from off the surface converge. With boundary detection, a location
 with \f$ |f(x)| \le \varepsilon \f$ whose average is at least \f$ 2r(x) \f$ away is not on the surface:
 \f$ \hat f(x) = \|x - a(x)\| \f$ there. A wide kernel (large \f$ \eta \f$) moves the average
 away from x also where the sampling is merely uneven, so on a closed cloud the test is best turned off.
@@ -143,6 +152,9 @@ far from the cloud, is more than 15 times larger and reaches across the cloud. S
 component of its own (`is_isolated()`), without a plane, and changes neither the sampling density
 nor the weights anywhere else; a location whose nearest cloud point is isolated weights that point
 alone.
+
+Queries are `const` and may run in parallel from several threads: each thread keeps its own
+search buffers (so a geodesic evaluation allocates no memory once they have grown).
 
 \tparam Kernel a \cgal kernel with `double` coordinates (default `CGAL::Epick`)
 */
@@ -188,10 +200,12 @@ public:
   {
     /// the point on the surface, nothing if the projection failed
     std::optional<Point_3> point;
-    /// why it failed, `Projection_failure::none` if it did not
-    Projection_failure failure = Projection_failure::none;
-    /// with `Projection_failure::no_plane`: how the weighted points spread where no plane was fitted
+    /// how it ended: `point` is set exactly when it is `Projection_status::converged`
+    Projection_status status = Projection_status::converged;
+    /// with `Projection_status::no_support`: how the weighted points spread where no plane was fitted
     Surface_fit fit = Surface_fit::plane;
+    /// the number of evaluations of f it took
+    std::size_t evaluations = 0;
   };
 
   /*!
@@ -257,9 +271,8 @@ public:
   Evaluation evaluate(const Point_3& x) const
   {
     // All of it in the scaled coordinates (see `exponent_`), the lengths of the result scaled back.
-    const std::array<double, 3> q{
-      {inner(CGAL::to_double(x.x())), inner(CGAL::to_double(x.y())), inner(CGAL::to_double(x.z()))}};
-    const Location loc = locate(q);
+    const std::array<double, 3> q = scaled(x);
+    const Location loc = locate(q, options_.distance == Surface_distance::geodesic);
     Evaluation result;
     const double h = bandwidth_ > 0 ? bandwidth_ : weight_.bandwidth_for_support(options_.eta * loc.radius);
     result.sampling_radius = outer(loc.radius);
@@ -300,7 +313,7 @@ public:
         add(tree_->order()[position], std::sqrt(d2));
       });
     else
-      graph_.geodesic_neighbors(loc, support, add);
+      internal::geodesic_neighbors(graph_, loc, support, add);
     if(!(total > 0)) { // nothing within the support: the nearest point alone
       add(loc.first, 0);
     }
@@ -311,7 +324,7 @@ public:
                                 m[3] - total * c[1] * c[1], m[4] - total * c[1] * c[2], m[5] - total * c[2] * c[2]}};
     Smallest_eigenpair_3 e = smallest_eigenpair(b);
     result.fit = sites < 2                                 ? Surface_fit::point
-                 : sites == 2 || on_a_line(b, e.value) ? Surface_fit::line
+                 : sites == 2 || internal::spread_is_a_line(b, e.value) ? Surface_fit::line
                                                        : Surface_fit::plane;
     bool defined = result.fit == Surface_fit::plane;
     if(!oriented_.empty()) { // the oriented normals at p1* and p2*, interpolated, give the sign
@@ -353,45 +366,108 @@ public:
     return result;
   }
 
+  /// the domain of `projection()`: queries at most this many local spacings from their nearest
+  /// cloud point (the spacing at a cloud point: the mean length of its r-SIG edges)
+  static constexpr double projection_domain = 5;
+
   /*!
-  projects `x` onto the surface by steps \f$ x \leftarrow x + f(x)\, n(x) \f$ until the step is below
-  `tolerance` times the local sampling density. Where f jumps across zero (its weights change
-  abruptly between the Voronoi cells of cloud points far apart), the steps can jump back and forth;
-  the zero between two such steps is then found by bisection and accepted if \f$ |f| \f$ is below a
-  tenth of the sampling density there. The projection fails when neither happens within
-  `max_iterations` steps, or when a location on the way is outside a detected boundary or has no
-  plane fitted to its weighted cloud points (`Surface_fit`); `Projection::failure` tells which.
+  projects `x` onto the surface (manual, section "Projection"). A query farther than
+  `projection_domain` local spacings from its nearest cloud point \f$ p_1^* \f$ is outside the domain
+  and not projected. From the foot of x on the tangent plane of \f$ p_1^* \f$ (the plane of its graph
+  neighbourhood), steps \f$ y \leftarrow y + f(y)\, n(y) \f$ follow, each shortened (halved, at most six
+  times) when it does not decrease \f$ |f| \f$; where f changes sign without decreasing (f jumps across
+  zero between the Voronoi cells of cloud points far apart), the zero between the last two locations
+  is found by bisection to `tolerance` times \f$ r(y) \f$; where f jumps away from zero instead (the
+  halved steps stall), the last location is taken if \f$ |f| \le r / 10 \f$ there, and otherwise the
+  steps start once more from \f$ p_1^* \f$ itself. The point y found is returned only if it passes the
+  convergence test:
+  - \f$ |f(y)| \le \f$ `tolerance` \f$ \cdot\, r(y) \f$ (so the next step would be shorter than that),
+    or, at a jump of f (a zero found by bisection, or stalled steps), \f$ |f(y)| \le r(y) / 10 \f$;
+  - a plane is fitted at every location on the way, and y is inside a detected boundary;
+  - y is within 2 local spacings of its nearest cloud point (the surface passes close to the
+    cloud), and no farther from x than the nearest cloud point of x plus 2 of its spacings (the
+    steps did not wander off along the surface).
+  Otherwise the result has no point and `Projection::status` says why (`Projection_status`).
+  At most `max_iterations` evaluations of f are made (`Projection::evaluations` counts them).
   */
   Projection projection(const Point_3& x, std::size_t max_iterations = 50, double tolerance = 1e-6) const
   {
     Projection result;
-    Point_3 y = x;
-    std::optional<std::pair<Point_3, double>> previous; // the last location and its f
-    for(std::size_t i = 0; i < max_iterations; ++i) {
-      const Evaluation e = evaluate(y);
-      if(e.fit != Surface_fit::plane) { // the oriented normal alone says nothing of where the surface is
-        result.failure = Projection_failure::no_plane;
-        result.fit = e.fit;
-        return result;
-      }
-      if(!e.inside) {
-        result.failure = Projection_failure::outside_boundary;
-        return result;
-      }
-      if(std::abs(e.raw_value) <= tolerance * e.sampling_radius) {
-        result.point = y;
-        return result;
-      }
-      if(previous && (previous->second < 0) != (e.raw_value < 0)) {
-        if(const std::optional<Point_3> zero = zero_between(previous->first, previous->second, y, tolerance)) {
-          result.point = zero;
-          return result;
-        }
-      }
-      previous = std::make_pair(y, e.raw_value);
-      y = y + e.raw_value * e.normal;
+    const auto fail = [&](Projection_status status) {
+      result.status = status;
+      result.point.reset();
+      return result;
+    };
+    const Nearest start = nearest(scaled(x));
+    if(graph_.isolated(start.index)) {
+      result.fit = Surface_fit::point;
+      return fail(Projection_status::no_support);
     }
-    result.failure = Projection_failure::no_convergence;
+    const double start_spacing = graph_.mean_edge(start.index);
+    if(!(start.distance <= projection_domain * start_spacing)) return fail(Projection_status::outside_domain);
+    // Whether y, where f was evaluated as e, passes the rest of the convergence test.
+    const auto finish = [&](const Point_3& y, const Evaluation& e) {
+      if(!e.inside) return fail(Projection_status::outside_boundary);
+      const std::array<double, 3> qy = scaled(y);
+      const Nearest near = nearest(qy);
+      const std::array<double, 3> qx = scaled(x);
+      const double moved = std::sqrt(squared_distance(qx.data(), qy.data()));
+      if(!(near.distance <= 2 * graph_.mean_edge(near.index)) || !(moved <= start.distance + 2 * start_spacing))
+        return fail(Projection_status::no_convergence);
+      result.status = Projection_status::converged;
+      result.point = y;
+      return result;
+    };
+    Point_3 y = x;
+    if(fits_.has_plane(start.index)) {
+      const std::array<double, 3> q = scaled(x);
+      double foot[3];
+      fits_.foot(start.index, fits_.centroid(start.index), q.data(), foot);
+      y = Point_3(outer(foot[0]), outer(foot[1]), outer(foot[2]));
+    }
+    // The steps from y; where they stall at a jump of f, once more from p1* itself.
+    const auto descend = [&](Point_3 y) {
+      std::optional<Point_3> previous; // the last location that decreased |f|, and f there
+      Evaluation previous_e;
+      double previous_f = 0, damping = 1;
+      while(result.evaluations < max_iterations) {
+        const Evaluation e = evaluate(y);
+        ++result.evaluations;
+        if(e.fit != Surface_fit::plane) { // the oriented normal alone says nothing of where the surface is
+          result.fit = e.fit;
+          return fail(Projection_status::no_support);
+        }
+        if(std::abs(e.raw_value) <= tolerance * e.sampling_radius) return finish(y, e);
+        if(previous && !(std::abs(e.raw_value) < std::abs(previous_f))) {
+          if((previous_f < 0) != (e.raw_value < 0)) { // f jumps across zero between the two
+            const auto [zero, z] = bisect(*previous, previous_f, y, tolerance, result.evaluations);
+            if(z.fit != Surface_fit::plane) {
+              result.fit = z.fit;
+              return fail(Projection_status::no_support);
+            }
+            if(!(std::abs(z.raw_value) <= 0.1 * z.sampling_radius)) return fail(Projection_status::no_convergence);
+            return finish(zero, z);
+          }
+          damping *= 0.5; // the same side, farther: the step was too long, or f jumps away from zero
+          if(damping < 1.0 / 64) {
+            // f jumps at the last location without crossing zero: taken as the zero if |f| is small there
+            if(std::abs(previous_f) <= 0.1 * previous_e.sampling_radius) return finish(*previous, previous_e);
+            return fail(Projection_status::no_convergence);
+          }
+          y = *previous + (damping * previous_f) * previous_e.normal;
+          continue;
+        }
+        previous = y;
+        previous_f = e.raw_value;
+        previous_e = e;
+        damping = (std::min)(1.0, 2 * damping);
+        y = y + (damping * e.raw_value) * e.normal;
+      }
+      return fail(Projection_status::no_convergence);
+    };
+    descend(y);
+    if(result.status == Projection_status::no_convergence && result.evaluations < max_iterations)
+      descend(point_at(start.index));
     return result;
   }
 
@@ -457,8 +533,9 @@ public:
       const Evaluation next = evaluate(at_distance(next_t));
       // (where f is not defined, no plane is either: no crossing there)
       if(!std::isnan(here.raw_value) && !std::isnan(next.raw_value) && (here.raw_value < 0) != (next.raw_value < 0)) {
-        if(const std::optional<Point_3> zero = zero_between(at_distance(t), here.raw_value, at_distance(next_t), tolerance))
-          return zero;
+        std::size_t evaluations = 0;
+        const auto [zero, z] = bisect(at_distance(t), here.raw_value, at_distance(next_t), tolerance, evaluations);
+        if(z.inside && z.fit == Surface_fit::plane && std::abs(z.raw_value) <= 0.1 * z.sampling_radius) return zero;
       }
       t = next_t;
       here = next;
@@ -467,7 +544,7 @@ public:
   }
 
   /// the `i`-th cloud point (in input order)
-  Point_3 point(std::size_t i) const { return Point_3(outer(at(i)[0]), outer(at(i)[1]), outer(at(i)[2])); }
+  Point_3 point(std::size_t i) const { return point_at(rank_[i]); }
 
   /// whether the sign of \f$ n(x) \f$ follows oriented normals (propagated or given)
   bool has_oriented_normals() const { return !oriented_.empty(); }
@@ -476,7 +553,11 @@ public:
   CGAL::Bbox_3 bbox() const { return CGAL::Bbox_3(box_[0], box_[1], box_[2], box_[3], box_[4], box_[5]); }
 
   /// the sampling density \f$ r \f$ at the `i`-th cloud point: its longest r-SIG edge divided by r (0 if it is isolated)
-  double sampling_radius(std::size_t i) const { return outer(graph_.longest_edge(i) / double(options_.r)); }
+  double sampling_radius(std::size_t i) const { return outer(graph_.longest_edge(rank_[i]) / double(options_.r)); }
+
+  /// the local spacing at the `i`-th cloud point: the mean length of its r-SIG edges (0 if it is isolated);
+  /// `projection()` takes queries within `projection_domain` spacings of their nearest cloud point
+  double spacing(std::size_t i) const { return outer(graph_.mean_edge(rank_[i])); }
 
   /*!
   an estimate of the area of the sampled surface: the sum over the distinct cloud points that are
@@ -495,7 +576,7 @@ public:
 
   /// whether the `i`-th cloud point has no r-SIG edge that the surface uses (see the class description):
   /// a component of its own, without a plane, that influences no other location
-  bool is_isolated(std::size_t i) const { return graph_.isolated(i); }
+  bool is_isolated(std::size_t i) const { return graph_.isolated(rank_[i]); }
 
 private:
   template <class PointRange, class NP>
@@ -537,14 +618,27 @@ private:
     for(double& c : coordinates) c = inner(c);
     bandwidth_ = inner(options_.bandwidth);
     if(options_.bandwidth > 0 && !(bandwidth_ > 0)) bandwidth_ = std::numeric_limits<double>::denorm_min();
-    std::vector<Point_3> cloud;
-    if(given == nullptr)
-      for(std::size_t i = 0; i < n; ++i)
-        cloud.emplace_back(coordinates[3 * i], coordinates[3 * i + 1], coordinates[3 * i + 2]);
-    const Influence_graph built = given != nullptr ? Influence_graph{} : make_r_sphere_of_influence_graph(cloud, options_.r);
+    // The cloud in Hilbert order (manual, section "Speed"); rank_ maps the input indices to it.
+    const std::vector<std::size_t> order = internal::hilbert_order(coordinates);
+    rank_.assign(n, 0);
+    std::vector<double> sorted(3 * n);
+    for(std::size_t k = 0; k < n; ++k) {
+      rank_[order[k]] = k;
+      for(std::size_t j = 0; j < 3; ++j) sorted[3 * k + j] = coordinates[3 * order[k] + j];
+    }
+    std::vector<double>().swap(coordinates);
+    Influence_graph graph;
+    if(given == nullptr) {
+      std::vector<Point_3> cloud;
+      cloud.reserve(n);
+      for(std::size_t i = 0; i < n; ++i) cloud.emplace_back(sorted[3 * i], sorted[3 * i + 1], sorted[3 * i + 2]);
+      graph = make_r_sphere_of_influence_graph(cloud, options_.r);
+    } else {
+      graph = internal::relabeled(*given, rank_);
+    }
     // a graph made on the given points has its radii in their units
-    graph_ = internal::Cloud_graph(std::move(coordinates), given != nullptr ? *given : built,
-                                   given != nullptr ? exponent_ : 0);
+    graph_ = internal::Cloud_graph(std::move(sorted), graph, given != nullptr ? exponent_ : 0);
+    fits_ = internal::Point_fits(graph_);
     std::vector<internal::Point_kd_tree::Id> ids(n);
     for(std::size_t i = 0; i < n; ++i) ids[i] = internal::Point_kd_tree::Id(i);
     tree_ = std::make_unique<internal::Point_kd_tree>(3, graph_.coordinates(), ids);
@@ -564,22 +658,9 @@ private:
       orient_normals();
   }
 
-  // The unoriented normal at every representative, then propagated along the graph; a point
-  // without a plane has none (zero), and gets none.
-  void orient_normals()
-  {
-    const std::size_t n = size();
-    std::vector<double> normal(3 * n, 0.0);
-    for(std::size_t i = 0; i < n; ++i) {
-      if(graph_.representative(i) != i) continue;
-      const Evaluation e = evaluate(point(i));
-      if(e.fit != Surface_fit::plane) continue;
-      normal[3 * i] = e.normal.x();
-      normal[3 * i + 1] = e.normal.y();
-      normal[3 * i + 2] = e.normal.z();
-    }
-    oriented_ = graph_.oriented_normals(std::move(normal));
-  }
+  // The unoriented normals of the points' planes (a point without a plane has none, zero, and gets
+  // none), propagated along the graph.
+  void orient_normals() { oriented_ = graph_.oriented_normals(fits_.normals()); }
 
   struct Location : internal::Geodesic_source
   {
@@ -587,49 +668,37 @@ private:
     double nearest_distance = 0; // |x - p1*|
   };
 
+  // the point at position v of the cloud's order, in the input's units
+  Point_3 point_at(std::size_t v) const { return Point_3(outer(at(v)[0]), outer(at(v)[1]), outer(at(v)[2])); }
   // the i-th point in the scaled coordinates
   const double* at(std::size_t i) const { return graph_.at(i); }
   // a coordinate or length in the scaled units, and back
   double inner(double v) const { return std::ldexp(v, -exponent_); }
   double outer(double v) const { return std::ldexp(v, exponent_); }
 
-  // Whether the spread of the covariance `b`, whose smallest eigenvalue is `l1`, is a line: its
-  // middle eigenvalue at most 1e-6 times its largest (the spread across the line at most 1e-3 of
-  // that along it; an exact line leaves rounding errors near 1e-16 there, a row of points written
-  // with six digits about 1e-10). The two larger eigenvalues are the roots of t^2 - s t + p, with
-  // s = trace - l1 and p = (sum of the principal 2x2 minors) - l1 s.
-  static bool on_a_line(const Symmetric_matrix_3& b, double l1)
-  {
-    const double trace = b[0] + b[3] + b[5];
-    const double minors = b[0] * b[3] - b[1] * b[1] + b[0] * b[5] - b[2] * b[2] + b[3] * b[5] - b[4] * b[4];
-    const double sum = trace - l1, product = (std::max)(0.0, minors - l1 * sum);
-    if(!(sum > 0)) return true;
-    const double largest = 0.5 * (sum + std::sqrt((std::max)(0.0, sum * sum - 4 * product)));
-    return product / largest <= 1e-6 * largest;
-  }
   static double squared_distance(const double* a, const double* b) { return internal::Cloud_graph::squared_distance(a, b); }
 
-  // p1*, the closest point p^ on its edges, p2* and r(x) (manual, section "What the Graph Does").
   // Bisection of the segment [a, b], with f(a) of sign opposite to f(b), down to `tolerance` times the
-  // sampling density; the point found is a zero if |f| is small there (not a jump of f across zero)
-  // and it is inside a detected boundary.
-  std::optional<Point_3> zero_between(const Point_3& a, double fa, const Point_3& b, double tolerance) const
+  // sampling density: the point found and the evaluation there (counted in `evaluations`).
+  std::pair<Point_3, Evaluation> bisect(const Point_3& a, double fa, const Point_3& b, double tolerance,
+                                        std::size_t& evaluations) const
   {
     Point_3 lo = a, hi = b;
     const bool lo_negative = fa < 0;
     Evaluation middle = evaluate(CGAL::midpoint(lo, hi));
+    ++evaluations;
     const auto length = [](const Point_3& p, const Point_3& q) { // without overflow on huge clouds
       return std::hypot(CGAL::to_double(q.x() - p.x()), CGAL::to_double(q.y() - p.y()), CGAL::to_double(q.z() - p.z()));
     };
     for(int i = 0; i < 200 && length(lo, hi) > tolerance * middle.sampling_radius; ++i) {
       const Point_3 m = CGAL::midpoint(lo, hi);
       middle = evaluate(m);
+      ++evaluations;
       ((middle.raw_value < 0) == lo_negative ? lo : hi) = m;
     }
     const Point_3 zero = CGAL::midpoint(lo, hi);
-    const Evaluation e = evaluate(zero);
-    if(e.inside && e.fit == Surface_fit::plane && std::abs(e.raw_value) <= 0.1 * e.sampling_radius) return zero;
-    return std::nullopt;
+    ++evaluations;
+    return {zero, evaluate(zero)};
   }
 
   template <class PointRange, class NormalMap>
@@ -643,12 +712,24 @@ private:
         internal::unit_vector(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
       if(!unit)
         throw Invalid_input("the normal of the " + internal::ordinal(i + 1) + " point is zero or not finite", i);
-      for(std::size_t k = 0; k < 3; ++k) oriented_[3 * i + k] = (*unit)[k];
+      for(std::size_t k = 0; k < 3; ++k) oriented_[3 * rank_[i] + k] = (*unit)[k];
       ++i;
     }
   }
 
-  Location locate(const std::array<double, 3>& q) const
+  struct Nearest
+  {
+    std::size_t index = 0; // the representative of the nearest cloud point
+    double distance = 0;   // how far it is, in the scaled units
+  };
+
+  // x in the scaled units
+  std::array<double, 3> scaled(const Point_3& x) const
+  {
+    return {{inner(CGAL::to_double(x.x())), inner(CGAL::to_double(x.y())), inner(CGAL::to_double(x.z()))}};
+  }
+
+  Nearest nearest(const std::array<double, 3>& q) const
   {
     double best = std::numeric_limits<double>::infinity();
     std::size_t nearest = 0;
@@ -672,19 +753,32 @@ private:
           }
         }
       });
+    return Nearest{graph_.representative(nearest), std::sqrt(best)};
+  }
+
+  // p1*, the anchor (the foot of q on p1*'s plane if `anchored`, else q), the closest point p^ to
+  // the anchor on the edges at p1*, p2* and r(x) (manual, section "What the Graph Does").
+  Location locate(const std::array<double, 3>& q, bool anchored) const
+  {
+    const Nearest near = nearest(q);
     Location loc;
-    loc.first = loc.second = graph_.representative(nearest);
-    loc.nearest_distance = std::sqrt(best);
+    loc.first = loc.second = near.index;
+    loc.nearest_distance = near.distance;
+    if(anchored)
+      fits_.foot(loc.first, at(loc.first), q.data(), loc.anchor);
+    else
+      for(std::size_t k = 0; k < 3; ++k) loc.anchor[k] = q[k];
+    const double* x = loc.anchor;
     const double* p = at(loc.first);
     double best_on_edge = std::numeric_limits<double>::infinity();
     for(std::size_t k = graph_.edges_begin(loc.first); k < graph_.edges_end(loc.first); ++k) {
       const double* r = at(graph_.neighbor(k));
       const double e[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
       const double len2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-      double t = ((q[0] - p[0]) * e[0] + (q[1] - p[1]) * e[1] + (q[2] - p[2]) * e[2]) / len2;
+      double t = ((x[0] - p[0]) * e[0] + (x[1] - p[1]) * e[1] + (x[2] - p[2]) * e[2]) / len2;
       t = (std::max)(0.0, (std::min)(1.0, t));
       const double h[3] = {p[0] + t * e[0], p[1] + t * e[1], p[2] + t * e[2]};
-      const double d2 = squared_distance(q.data(), h);
+      const double d2 = squared_distance(x, h);
       if(d2 < best_on_edge) {
         best_on_edge = d2;
         loc.second = graph_.neighbor(k);
@@ -697,13 +791,15 @@ private:
     loc.radius = loc.second == loc.first
                    ? graph_.longest_edge(loc.first) / r
                    : ((1 - loc.along) * graph_.longest_edge(loc.first) + loc.along * graph_.longest_edge(loc.second)) / r;
-    if(!(loc.radius > 0)) loc.radius = std::sqrt(best) + std::numeric_limits<double>::min(); // isolated point
+    if(!(loc.radius > 0)) loc.radius = near.distance + std::numeric_limits<double>::min(); // isolated point
     return loc;
   }
 
   Point_set_surface_options options_;
   Surface_weight weight_;
-  internal::Cloud_graph graph_;  // the cloud, its r-SIG, the geodesic search
+  internal::Cloud_graph graph_;  // the cloud in Hilbert order (see initialize()) and its r-SIG
+  internal::Point_fits fits_;    // the plane of each point's graph neighbourhood
+  std::vector<std::size_t> rank_; // rank_[i]: the position of input point i in that order
   std::unique_ptr<internal::Point_kd_tree> tree_;
   int exponent_ = 0;             // the cloud's coordinates are divided by 2^exponent_ (see initialize())
   double bandwidth_ = 0;         // the fixed bandwidth in those units, 0 if automatic

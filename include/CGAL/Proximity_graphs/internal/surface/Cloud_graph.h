@@ -11,7 +11,6 @@
 #include <CGAL/Proximity_graphs/Edge_list.h>
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/internal/algorithms/Exact_kruskal.h>
-#include <CGAL/Proximity_graphs/internal/algorithms/Hop_weighted_dijkstra.h>
 #include <CGAL/Proximity_graphs/internal/input/Duplicate_groups.h>
 
 #include <CGAL/enum.h>
@@ -21,7 +20,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -29,20 +27,10 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
-// Where a location sits on the cloud's graph (manual, section "What the Graph Does"): its nearest
-// cloud point p1*, the other end p2* of the edge at p1* nearest to it, and the closest point p^ of
-// that edge, `along` the edge from p1*.
-struct Geodesic_source
-{
-  std::size_t first = 0, second = 0; // p1* and p2*
-  double along = 0;                  // |p^ - p1*| / |p2* - p1*|
-  double to_first = 0, to_second = 0; // |p^ - p1*|, |p^ - p2*|
-};
-
 // The cloud and its r-sphere-of-influence graph as the surface uses them: double coordinates,
 // the groups of coincident points (every member is reached through its representative), the real
 // edges as an adjacency with their lengths (without the edges of isolated points, see
-// `isolation_factor`), the longest edge at each point, the geodesic search and the propagation of
+// `isolation_factor`), the longest and the mean edge length at each point, and the propagation of
 // normals along the graph.
 class Cloud_graph
 {
@@ -88,15 +76,22 @@ public:
     length_.resize(start_[n]);
     std::vector<std::size_t> cursor(start_.begin(), start_.end() - 1);
     longest_.assign(n, 0.0);
+    mean_.assign(n, 0.0);
     for(const Edge& e : real) {
       const double l = std::sqrt(squared_distance(at(e.first), at(e.second)));
       for(const auto& [a, b] : {std::make_pair(e.first, e.second), std::make_pair(e.second, e.first)}) {
         neighbor_[cursor[a]] = std::uint32_t(b);
         length_[cursor[a]++] = l;
         longest_[a] = (std::max)(longest_[a], l);
+        mean_[a] += l;
       }
     }
-    for(std::size_t i = 0; i < n; ++i) longest_[i] = longest_[representative_[i]];
+    for(std::size_t i = 0; i < n; ++i)
+      if(start_[i + 1] > start_[i]) mean_[i] /= double(start_[i + 1] - start_[i]);
+    for(std::size_t i = 0; i < n; ++i) {
+      longest_[i] = longest_[representative_[i]];
+      mean_[i] = mean_[representative_[i]];
+    }
   }
 
   std::size_t size() const { return coordinates_.size() / 3; }
@@ -113,6 +108,8 @@ public:
   std::size_t representative(std::size_t i) const { return representative_[i]; }
   // the longest real edge at point i (that of its representative)
   double longest_edge(std::size_t i) const { return longest_[i]; }
+  // the mean length of the real edges at point i (of its representative; 0 if it is isolated)
+  double mean_edge(std::size_t i) const { return mean_[i]; }
   double longest_edge() const { return longest_.empty() ? 0.0 : *std::max_element(longest_.begin(), longest_.end()); }
   // the edges at v are the positions k in [edges_begin(v), edges_end(v)), to neighbor(k), of length(k)
   std::size_t edges_begin(std::size_t v) const { return start_[v]; }
@@ -124,90 +121,6 @@ public:
   {
     return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
   }
-
-  // Calls add(i, d_geo(x, i)) for the cloud points i whose interpolated hop-weighted distance
-  // (manual, section "What the Graph Does") is within `support`: a Dijkstra search on path lengths
-  // from p1* and from p2*, cut where the path length alone exceeds the support (the hop-weighted
-  // distance is at least that).
-  template <class Add>
-  void geodesic_neighbors(const Geodesic_source& loc, double support, const Add& add) const
-  {
-    typedef Hop_reach Reach;
-    // The support usually holds few points: the seen ones in a short list, searched linearly
-    // (their numbers apart from their records, so that the search reads little memory). A wide
-    // support (a large fixed bandwidth) can hold much of the cloud; past `linear_limit` entries a
-    // hash index takes over, so that a search stays near-linear in the points it sees.
-    constexpr std::size_t linear_limit = 64;
-    struct Store
-    {
-      std::vector<std::uint32_t> vertex;
-      std::vector<Hop_record> record;
-      std::unordered_map<std::uint32_t, std::uint32_t> index;
-      Store()
-      {
-        vertex.reserve(linear_limit);
-        record.reserve(linear_limit);
-      }
-      Hop_record* find(std::size_t v)
-      {
-        if(vertex.size() <= linear_limit) {
-          for(std::size_t k = 0; k < vertex.size(); ++k)
-            if(vertex[k] == v) return &record[k];
-          return nullptr;
-        }
-        const auto it = index.find(std::uint32_t(v));
-        return it == index.end() ? nullptr : &record[it->second];
-      }
-      Hop_record* insert(std::size_t v)
-      {
-        vertex.push_back(std::uint32_t(v));
-        record.emplace_back();
-        if(vertex.size() > linear_limit) {
-          if(index.empty())
-            for(std::size_t k = 0; k < vertex.size(); ++k) index.emplace(vertex[k], std::uint32_t(k));
-          else
-            index.emplace(std::uint32_t(v), std::uint32_t(vertex.size() - 1));
-        }
-        return &record.back();
-      }
-    };
-    typedef std::vector<std::pair<std::uint32_t, Reach>> Reached;
-    const auto search = [&](std::size_t source, double offset, Reached& out) {
-      Store store;
-      hop_weighted_dijkstra(
-        source, store,
-        [&](std::size_t v, const auto& f) {
-          for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) f(std::size_t(neighbor_[k]), length_[k]);
-        },
-        [&](double length) { return !(length + offset > support); },
-        [&](std::size_t v, const Reach& r) { out.push_back({std::uint32_t(v), r}); });
-    };
-    Reached from_first, from_second;
-    search(loc.first, loc.to_first, from_first);
-    if(loc.second != loc.first) search(loc.second, loc.to_second, from_second);
-    const double inf = std::numeric_limits<double>::infinity();
-    const auto hop_weighted = [](const Reach& r) { return r.length * double((std::max)(std::size_t(1), r.hops)); };
-    // d_geo = (1 - a)(d(p1*, p) + |p^ - p1*|) + a (d(p2*, p) + |p^ - p2*|); a point reached from one
-    // side only is taken at its distance from that side. The two lists, sorted by vertex, are
-    // merged in one pass.
-    const auto by_vertex = [](const auto& a, const auto& b) { return a.first < b.first; };
-    std::sort(from_first.begin(), from_first.end(), by_vertex);
-    std::sort(from_second.begin(), from_second.end(), by_vertex);
-    auto a = from_first.begin(), b = from_second.begin();
-    while(a != from_first.end() || b != from_second.end()) {
-      const bool take_a = a != from_first.end() && (b == from_second.end() || a->first <= b->first);
-      const bool take_b = b != from_second.end() && (a == from_first.end() || b->first <= a->first);
-      const std::uint32_t v = take_a ? a->first : b->first;
-      const double da = take_a ? hop_weighted(a->second) + loc.to_first : inf;
-      const double db = take_b ? hop_weighted(b->second) + loc.to_second : inf;
-      const double d = (take_a && take_b) ? (1 - loc.along) * da + loc.along * db : (take_a ? da : db);
-      if(take_a) ++a;
-      if(take_b) ++b;
-      if(d <= support)
-        for(std::size_t member : members_[v]) add(member, d);
-    }
-  }
-
 
   // Hoppe's propagation of the unoriented `normal`s (3 per point, those of the representatives are
   // read; a zero normal is unknown: no plane fits there): a minimum spanning forest of the graph
@@ -307,6 +220,7 @@ private:
   std::vector<std::uint32_t> neighbor_;
   std::vector<double> length_;
   std::vector<double> longest_;                   // the longest edge at each point
+  std::vector<double> mean_;                      // the mean edge length at each point
   std::vector<double> radius_;                    // the radius of influence of each point, if known
 };
 
