@@ -757,3 +757,108 @@ TEST_CASE("surface: normals of any nonzero finite length, and the point a bad on
     }
   }
 }
+
+TEST_CASE("surface: projections from off the surface converge or say why", "[surface][projection]")
+{
+  // Noisy unit sphere, noise 0.2 spacings; queries up to 4 spacings off, both weightings: every
+  // projection either converges close to the sphere or fails with a status (manual, section
+  // "Projection").
+  typedef CGAL::Epick::Vector_3 Vector_3;
+  std::mt19937_64 g(41);
+  const std::size_t n = 6000;
+  const double spacing = std::sqrt(4 * 3.141592653589793 / double(n)), sigma = 0.2 * spacing;
+  const std::vector<Point_3> cloud = noisy_unit_sphere(n, sigma, g);
+  std::normal_distribution<double> normal(0, 1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for(PG::Surface_distance distance : {PG::Surface_distance::geodesic, PG::Surface_distance::euclidean}) {
+    PG::Point_set_surface_options o;
+    o.distance = distance;
+    const PG::Point_set_surface_3<> surface(cloud, o);
+    std::size_t converged = 0, wrong = 0;
+    for(int i = 0; i < 400; ++i) {
+      const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
+      const double r = 1 + 4 * spacing * u(g);
+      const auto p = surface.projection(Point_3(r * x / l, r * y / l, r * z / l));
+      REQUIRE(bool(p.point) == (p.status == PG::Projection_status::converged));
+      CHECK(p.evaluations <= 50);
+      if(!p.point) continue;
+      ++converged;
+      wrong += std::abs(std::sqrt(CGAL::squared_distance(*p.point, Point_3(0, 0, 0))) - 1) > 4 * sigma;
+      // the convergence test: |f| small there
+      CHECK(std::abs(surface.evaluate(*p.point).raw_value) <= 0.1 * surface.evaluate(*p.point).sampling_radius);
+    }
+    CHECK(converged >= 396);
+    CHECK(wrong <= 1);
+    // A query exactly on a cloud point converges next to it.
+    for(std::size_t i = 0; i < 50; ++i) {
+      const auto p = surface.projection(cloud[i]);
+      REQUIRE(p.point);
+      CHECK(std::sqrt(CGAL::squared_distance(*p.point, cloud[i])) < 4 * sigma);
+    }
+    // The centre of the sphere, and points far outside, are outside the domain: they fail at once
+    // instead of wandering to some part of the sphere.
+    for(const Point_3& far : {Point_3(0, 0, 0), Point_3(0.2, -0.1, 0.3), Point_3(3, 0, 0), Point_3(0, 1.8, 0)}) {
+      const auto p = surface.projection(far);
+      CHECK_FALSE(p.point);
+      CHECK(p.status == PG::Projection_status::outside_domain);
+      CHECK(p.evaluations == 0);
+    }
+    // Just inside the domain, and just outside it, measured by the nearest point's spacing.
+    const Point_3 c = surface.point(7);
+    const Vector_3 out = (c - CGAL::ORIGIN) / std::sqrt((c - CGAL::ORIGIN).squared_length());
+    std::size_t nearest = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(CGAL::squared_distance(cloud[i], c + 5.5 * surface.spacing(7) * out) <
+         CGAL::squared_distance(cloud[nearest], c + 5.5 * surface.spacing(7) * out))
+        nearest = i;
+    const double reach = std::sqrt(CGAL::squared_distance(cloud[nearest], c + 5.5 * surface.spacing(7) * out));
+    CHECK((surface.projection(c + 5.5 * surface.spacing(7) * out).status == PG::Projection_status::outside_domain) ==
+          (reach > 5 * surface.spacing(nearest)));
+    CHECK(surface.projection(c + 2 * surface.spacing(7) * out).status == PG::Projection_status::converged);
+  }
+}
+
+TEST_CASE("surface: projections near a hole, between two sheets and inside a thin slab", "[surface][projection]")
+{
+  std::mt19937_64 g(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // A plane with a hole of radius 0.4: queries above the sampled part converge onto it, queries
+  // over the middle of the hole end outside the boundary (or outside the domain), never on a
+  // point in the hole.
+  std::vector<Point_3> holed;
+  while(holed.size() < 6000) {
+    const double x = u(g), y = u(g);
+    if(x * x + y * y > 0.16) holed.emplace_back(x, y, 0.002 * u(g));
+  }
+  const PG::Point_set_surface_3<> plane(holed);
+  std::size_t on_plane = 0, in_hole = 0;
+  for(int i = 0; i < 200; ++i) {
+    const double x = 0.9 * u(g), y = 0.9 * u(g), z = 0.05 * u(g);
+    const double radius = std::sqrt(x * x + y * y);
+    const auto p = plane.projection(Point_3(x, y, z));
+    if(radius > 0.5) {
+      REQUIRE(p.point);
+      on_plane += std::abs(p.point->z()) < 0.004;
+    } else if(radius < 0.25) {
+      CHECK_FALSE(p.point);
+      CHECK((p.status == PG::Projection_status::outside_boundary || p.status == PG::Projection_status::outside_domain));
+    }
+    if(p.point) in_hole += std::hypot(p.point->x(), p.point->y()) < 0.3;
+  }
+  CHECK(on_plane >= 1);
+  CHECK(in_hole == 0);
+  // Two parallel sheets 0.05 apart and a query on the medial plane: it converges to one of the
+  // sheets (the side of its nearest cloud point), not to the midplane.
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Point_3> sheets;
+  for(int i = 0; i < 8000; ++i) sheets.emplace_back(unit(g), unit(g), i % 2 ? 0.0 : 0.05);
+  PG::Point_set_surface_options o;
+  o.detect_boundary = false;
+  const PG::Point_set_surface_3<> two(sheets, o);
+  for(int i = 0; i < 100; ++i) {
+    const Point_3 q(0.2 + 0.6 * unit(g), 0.2 + 0.6 * unit(g), 0.025 + 0.004 * u(g));
+    const auto p = two.projection(q);
+    REQUIRE(p.point);
+    CHECK(std::min(std::abs(p.point->z()), std::abs(p.point->z() - 0.05)) < 1e-3);
+  }
+}

@@ -141,9 +141,10 @@ case_surface_collinear_many() {
 }
 
 case_surface_degenerate_neighborhoods() {
-  # Twelve coincident points and four others in the plane x = 0; with a bandwidth that reaches
-  # none of the others, the twelve count as one place: no plane.
-  { for i in 1 2 3 4 5 6 7 8 9 10 11 12; do echo "0 0 0"; done; printf '0 1 0\n0 0 1\n0 1 1\n0 2 1\n'; } >heap.xyz
+  # Twelve coincident points and four others on a line through them; with a bandwidth that reaches
+  # none of the others, the twelve count as one place: no plane (and the line gives no oriented
+  # normal either).
+  { for i in 1 2 3 4 5 6 7 8 9 10 11 12; do echo "0 0 0"; done; printf '0 1 0\n0 2 0\n0 3 0\n0 4 0\n'; } >heap.xyz
   printf '0.001 0 0\n' >query.xyz
   sfault_run evaluate --bandwidth 0.01 heap.xyz query.xyz
   expect_rc 0 && expect_out 'nan\n' || return
@@ -278,4 +279,25 @@ case_surface_ray_lengths() {
   printf '0 0 3 0 0 -1\n\n0 0 3 0 0 0\n' >zero_ray.txt
   sfault_run intersect sphere.xyz zero_ray.txt
   expect_error "zero_ray.txt:3: " "the ray's direction is zero"
+}
+
+# ---------------------------------------------------------------------------------------------
+# How each projection ended
+
+case_surface_project_status() {
+  # A query near the sphere converges; the centre and a point far outside are outside the domain
+  # (more than 5 local spacings from the cloud): nan nan nan, and with --status the word says why.
+  sfault_sphere sphere.xyz 3000
+  printf '1.03 0 0\n0 0 0\n0 4 0\n0 0.98 0.1\n' >queries.xyz
+  sfault_run project --no-boundary --status sphere.xyz queries.xyz
+  expect_rc 0 || return
+  awk 'NR == 1 && !($4 == "converged" && $1 > 0.99 && $1 < 1.01) { exit 1 }
+       (NR == 2 || NR == 3) && $0 != "nan nan nan outside-domain" { exit 1 }
+       NR == 4 && $4 != "converged" { exit 1 } END { if(NR != 4) exit 1 }' out ||
+    { fail "unexpected projections: $(tr '\n' ',' <out)"; return; }
+  # Without --status the same points, three numbers per line.
+  sfault_run project --no-boundary sphere.xyz queries.xyz
+  expect_rc 0 || return
+  awk 'NF != 3 { exit 1 } (NR == 2 || NR == 3) && $0 != "nan nan nan" { exit 1 }' out ||
+    fail "unexpected output without --status: $(tr '\n' ',' <out)"
 }
