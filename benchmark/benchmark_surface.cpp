@@ -10,11 +10,17 @@
 // projection onto the zero set, with Euclidean and geodesic weights. One line per measurement,
 // `key=value` fields separated by spaces:
 //
+//   benchmark=surface_rsig n=100000 r=3 edges=... rsig_s=... rsig_cpu_s=...
 //   benchmark=surface_eval n=100000 distance=geodesic kernel=gaussian eta=... build_s=... build_cpu_s=...
+//     build_cpu_over_rsig=...
 //     queries=... passes=... evals_per_s=... ns_per_eval=... cpu_ns_per_eval=... mean_support=...
 //     ratio_to_first=... cpu_ratio_to_first=... log3_ratio=... checksum=...
 //   benchmark=surface_project n=100000 distance=geodesic ... projections=... projections_per_s=...
 //     us_per_projection=... project_cpu_s=... failed=... rms_error_over_spacing=... max_error_over_spacing=... far=...
+//   benchmark=surface_ratio n=100000 geodesic_over_euclidean_cpu_per_eval=...
+//
+// surface_rsig times the r-sphere-of-influence graph alone on the same cloud (the part of the build
+// that is the graph); build_cpu_over_rsig is the surface's build over it.
 //
 // The cloud is a uniform sample of a torus (major radius 1, minor radius 0.4) with Gaussian noise
 // of deviation 1% of the sample spacing s = sqrt(area / n) along the normal; the queries are
@@ -43,6 +49,7 @@
 #include "clocks.h"
 
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
+#include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 
 #include <algorithm>
 #include <cmath>
@@ -166,6 +173,13 @@ int main(int argc, char** argv)
     const std::vector<Point_3> cloud = noisy_torus(n);
     const std::vector<Point_3> q = queries_near(n, queries);
     const double s = spacing(n);
+    // The r-SIG alone (r of the surface), in the same run: the yardstick of the build.
+    const double r0 = now(), rc0 = cpu_now();
+    const std::size_t rsig_edges = PG::make_r_sphere_of_influence_graph(cloud, options.r).edges.size();
+    const double rsig = now() - r0, rsig_cpu = cpu_now() - rc0;
+    std::printf("benchmark=surface_rsig n=%zu r=%zu edges=%zu rsig_s=%.3f rsig_cpu_s=%.3f\n", n, options.r, rsig_edges, rsig,
+                rsig_cpu);
+    std::vector<double> cpu_per_eval(distances.size(), 0);
     for(std::size_t k = 0; k < distances.size(); ++k) {
       PG::Point_set_surface_options o = options;
       o.distance = distances[k] == "euclidean" ? PG::Surface_distance::euclidean : PG::Surface_distance::geodesic;
@@ -196,10 +210,12 @@ int main(int argc, char** argv)
         first_cpu_ns[k] = cpu_ns;
       }
       const double log_ratio = std::log(double(n)) / std::log(double(first_n));
-      std::printf("benchmark=surface_eval n=%zu distance=%s kernel=%s eta=%g build_s=%.3f build_cpu_s=%.3f queries=%zu "
+      cpu_per_eval[k] = cpu_ns;
+      std::printf("benchmark=surface_eval n=%zu distance=%s kernel=%s eta=%g build_s=%.3f build_cpu_s=%.3f "
+                  "build_cpu_over_rsig=%.2f queries=%zu "
                   "passes=%zu evals_per_s=%.0f ns_per_eval=%.0f cpu_ns_per_eval=%.0f mean_support=%.1f "
                   "ratio_to_first=%.3f cpu_ratio_to_first=%.3f log3_ratio=%.3f checksum=%.6g\n",
-                  n, distances[k].c_str(), kernel_name.c_str(), o.eta, build, build_cpu, q.size(), passes,
+                  n, distances[k].c_str(), kernel_name.c_str(), o.eta, build, build_cpu, build_cpu / rsig_cpu, q.size(), passes,
                   double(evaluations) / eval, ns, cpu_ns, double(support) / double(evaluations), ns / first_ns[k],
                   cpu_ns / first_cpu_ns[k], log_ratio * log_ratio * log_ratio, checksum);
       std::fflush(stdout);
@@ -225,6 +241,9 @@ int main(int argc, char** argv)
                   proj_cpu, failed, failed < p ? std::sqrt(squares / double(p - failed)) : 0.0, worst, far);
       std::fflush(stdout);
     }
+    if(distances.size() == 2 && cpu_per_eval[0] > 0)
+      std::printf("benchmark=surface_ratio n=%zu %s_over_%s_cpu_per_eval=%.3f\n", n, distances[1].c_str(),
+                  distances[0].c_str(), cpu_per_eval[1] / cpu_per_eval[0]);
   }
   return 0;
 }

@@ -134,7 +134,7 @@ with \f$ |f(x)| \le \varepsilon \f$ whose average is at least \f$ 2r(x) \f$ away
 away from x also where the sampling is merely uneven, so on a closed cloud the test is best turned off.
 
 With `orient_normals` (the default) the sign of \f$ n(x) \f$ follows normals oriented consistently over the
-cloud: the normal of each point (the unoriented \f$ n \f$ at the point) is propagated along a minimum
+cloud: the normal of each point (that of the plane fitted to it and its graph neighbours) is propagated along a minimum
 spanning tree of the r-SIG (Hoppe's method) with edge costs \f$ 1 - |n_i \cdot n_j| + |e \cdot n_i| + |e \cdot n_j| \f$
 (e the unit edge direction: edges across thin parts of the object are avoided), from the
 highest point of each connected component, whose normal is made to point upwards (+z); so f has
@@ -618,7 +618,7 @@ private:
     for(double& c : coordinates) c = inner(c);
     bandwidth_ = inner(options_.bandwidth);
     if(options_.bandwidth > 0 && !(bandwidth_ > 0)) bandwidth_ = std::numeric_limits<double>::denorm_min();
-    // The cloud in Hilbert order (manual, section "Speed"); rank_ maps the input indices to it.
+    // The cloud in Hilbert order (manual, section "Accuracy and Speed"); rank_ maps the input indices to it.
     const std::vector<std::size_t> order = internal::hilbert_order(coordinates);
     rank_.assign(n, 0);
     std::vector<double> sorted(3 * n);

@@ -35,7 +35,7 @@ inline bool spread_is_a_line(const Symmetric_matrix_3& b, double l1)
   return product / largest <= 1e-6 * largest;
 }
 
-// The plane of each cloud point's neighbourhood in the graph (manual, section "Speed"): the point
+// The plane of each cloud point's neighbourhood in the graph (manual, section "Accuracy and Speed"): the point
 // and its graph neighbours (distinct sites), their centroid and the direction of least spread
 // about it (unweighted). It gives the unoriented normals that the orientation propagates, and the
 // tangent plane a location is first put on (its anchor, and the first step of a projection).

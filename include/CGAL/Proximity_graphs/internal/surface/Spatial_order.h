@@ -25,7 +25,7 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
-// The order in which the surface keeps its cloud (manual, section "Speed"): along a Hilbert curve
+// The order in which the surface keeps its cloud (manual, section "Accuracy and Speed"): along a Hilbert curve
 // (median policy, deterministic), so that points close in space are close in memory and the graph
 // searches, the kd-tree and the covariance sums of one evaluation read few cache lines.
 // `coordinates`: 3 per point. order[k] is the input index of the k-th point in that order.
