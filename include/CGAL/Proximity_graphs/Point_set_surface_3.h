@@ -16,6 +16,7 @@
 #include <CGAL/Proximity_graphs/internal/surface/Point_fits.h>
 #include <CGAL/Proximity_graphs/internal/surface/Spatial_order.h>
 #include <CGAL/Proximity_graphs/internal/surface/Unit_vector.h>
+#include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
 
