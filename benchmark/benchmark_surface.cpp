@@ -17,10 +17,12 @@
 //     ratio_to_first=... cpu_ratio_to_first=... log3_ratio=... checksum=...
 //   benchmark=surface_project n=100000 distance=geodesic ... projections=... projections_per_s=...
 //     us_per_projection=... project_cpu_s=... failed=... rms_error_over_spacing=... max_error_over_spacing=... far=...
-//   benchmark=surface_ratio n=100000 geodesic_over_euclidean_cpu_per_eval=...
+//   benchmark=surface_ratio n=100000 rounds=8 geodesic_over_euclidean_cpu_per_eval=... checksum=...
 //
 // surface_rsig times the r-sphere-of-influence graph alone on the same cloud (the part of the build
-// that is the graph); build_cpu_over_rsig is the surface's build over it.
+// that is the graph); build_cpu_over_rsig is the surface's build over it. surface_ratio times the two
+// weightings in alternating passes (8 rounds of min_seconds / 8 each), a paired ratio that the load
+// of the machine changes less than the quotient of two surface_eval lines.
 //
 // The cloud is a uniform sample of a torus (major radius 1, minor radius 0.4) with Gaussian noise
 // of deviation 1% of the sample spacing s = sqrt(area / n) along the normal; the queries are
@@ -56,6 +58,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -179,12 +182,13 @@ int main(int argc, char** argv)
     const double rsig = now() - r0, rsig_cpu = cpu_now() - rc0;
     std::printf("benchmark=surface_rsig n=%zu r=%zu edges=%zu rsig_s=%.3f rsig_cpu_s=%.3f\n", n, options.r, rsig_edges, rsig,
                 rsig_cpu);
-    std::vector<double> cpu_per_eval(distances.size(), 0);
+    std::vector<std::unique_ptr<PG::Point_set_surface_3<>>> built; // kept for the paired ratio below
     for(std::size_t k = 0; k < distances.size(); ++k) {
       PG::Point_set_surface_options o = options;
       o.distance = distances[k] == "euclidean" ? PG::Surface_distance::euclidean : PG::Surface_distance::geodesic;
       const double w0 = now(), c0 = cpu_now();
-      const PG::Point_set_surface_3<> surface(cloud, o);
+      built.push_back(std::make_unique<PG::Point_set_surface_3<>>(cloud, o));
+      const PG::Point_set_surface_3<>& surface = *built.back();
       const double build = now() - w0, build_cpu = cpu_now() - c0;
 
       // A warm-up pass, then whole passes over the queries until `min_seconds` have gone by, so
@@ -210,7 +214,6 @@ int main(int argc, char** argv)
         first_cpu_ns[k] = cpu_ns;
       }
       const double log_ratio = std::log(double(n)) / std::log(double(first_n));
-      cpu_per_eval[k] = cpu_ns;
       std::printf("benchmark=surface_eval n=%zu distance=%s kernel=%s eta=%g build_s=%.3f build_cpu_s=%.3f "
                   "build_cpu_over_rsig=%.2f queries=%zu "
                   "passes=%zu evals_per_s=%.0f ns_per_eval=%.0f cpu_ns_per_eval=%.0f mean_support=%.1f "
@@ -241,9 +244,25 @@ int main(int argc, char** argv)
                   proj_cpu, failed, failed < p ? std::sqrt(squares / double(p - failed)) : 0.0, worst, far);
       std::fflush(stdout);
     }
-    if(distances.size() == 2 && cpu_per_eval[0] > 0)
-      std::printf("benchmark=surface_ratio n=%zu %s_over_%s_cpu_per_eval=%.3f\n", n, distances[1].c_str(),
-                  distances[0].c_str(), cpu_per_eval[1] / cpu_per_eval[0]);
+    if(built.size() == 2) {
+      // The two weightings timed in alternating passes over the same queries, so that both see the
+      // same state of the machine: the ratio of their CPU times is paired.
+      double cpu[2] = {0, 0}, checksum = 0;
+      const int rounds = 8;
+      for(int round = 0; round < rounds; ++round)
+        for(std::size_t k = 0; k < 2; ++k) {
+          const double c = cpu_now(), w = now();
+          std::size_t passes = 0;
+          do {
+            for(const Point_3& x : q) checksum += (*built[k])(x);
+            ++passes;
+          } while(now() - w < min_seconds / rounds);
+          cpu[k] += (cpu_now() - c) / double(passes);
+        }
+      std::printf("benchmark=surface_ratio n=%zu rounds=%d %s_over_%s_cpu_per_eval=%.3f checksum=%.6g\n", n, rounds,
+                  distances[1].c_str(), distances[0].c_str(), cpu[1] / cpu[0], checksum);
+      std::fflush(stdout);
+    }
   }
   return 0;
 }

@@ -818,6 +818,38 @@ TEST_CASE("surface: projections from off the surface converge or say why", "[sur
   }
 }
 
+TEST_CASE("surface: projections from up to 4 spacings off a noisy torus", "[surface][projection]")
+{
+  // At the defaults: noise 0.2 spacings, queries moved up to 4 spacings along the tube's normal.
+  const double R = 1, r = 0.4, spacing = std::sqrt(4 * pi * pi * R * r / 8000.0), sigma = 0.2 * spacing;
+  std::mt19937_64 g(43);
+  std::normal_distribution<double> normal(0, 1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point_3> cloud;
+  for(int i = 0; i < 8000; ++i) cloud.push_back(torus_point(R, r, sigma * normal(g), g));
+  for(PG::Surface_distance distance : {PG::Surface_distance::geodesic, PG::Surface_distance::euclidean}) {
+    PG::Point_set_surface_options o;
+    o.distance = distance;
+    const PG::Point_set_surface_3<> surface(cloud, o);
+    std::size_t converged = 0, wrong = 0, statuses[5] = {0, 0, 0, 0, 0};
+    for(int i = 0; i < 400; ++i) {
+      const auto p = surface.projection(torus_point(R, r, 4 * spacing * u(g), g));
+      ++statuses[std::size_t(p.status)];
+      REQUIRE(bool(p.point) == (p.status == PG::Projection_status::converged));
+      if(!p.point) continue;
+      ++converged;
+      wrong += std::abs(torus_distance(*p.point, R, r)) > 4 * sigma;
+    }
+    INFO("statuses " << statuses[0] << " " << statuses[1] << " " << statuses[2] << " " << statuses[3] << " "
+                     << statuses[4]);
+    CHECK(converged >= 396);
+    CHECK(wrong <= 1);
+    CHECK(statuses[std::size_t(PG::Projection_status::outside_domain)] == 0);
+    // the centre of the tube is farther than 5 spacings from the cloud: outside the domain
+    CHECK(surface.projection(Point_3(R, 0, 0)).status == PG::Projection_status::outside_domain);
+  }
+}
+
 TEST_CASE("surface: projections near a hole, between two sheets and inside a thin slab", "[surface][projection]")
 {
   std::mt19937_64 g(42);

@@ -125,7 +125,8 @@ automatic bandwidth makes a point at distance \f$ \eta\, r(x) \f$ get the weight
 \f$ \theta_\varepsilon \f$. With geodesic distances the weights are measured from the anchor
 \f$ x_t \f$, the foot of x on the tangent plane of \f$ p_1^* \f$ (the plane of its graph neighbourhood),
 and the distance to a cloud point p is the larger of \f$ \|x_t - p\| \f$ and half the length of the
-shortest graph path from \f$ x_t \f$ through \f$ p_1^* \f$ or \f$ p_2^* \f$ to p within the support:
+shortest graph path from \f$ x_t \f$ through \f$ p_1^* \f$ or \f$ p_2^* \f$ to p within the support,
+less the anchor's distance to the graph:
 on one sheet that is the Euclidean distance from \f$ x_t \f$, while points close in space but far
 along the cloud (the other side of a thin sheet, the far wall of a cavity) get little weight; and
 since the weights depend on \f$ x_t \f$ only, f is defined as far from the cloud as the

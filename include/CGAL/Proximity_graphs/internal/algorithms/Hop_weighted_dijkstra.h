@@ -8,10 +8,10 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_ALGORITHMS_HOP_WEIGHTED_DIJKSTRA_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_ALGORITHMS_HOP_WEIGHTED_DIJKSTRA_H
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <queue>
 #include <vector>
 
 namespace CGAL {
@@ -33,19 +33,6 @@ struct Hop_record
   bool settled;
 };
 
-// An entry of the search's priority queue, 16 bytes: the vertices and hop counts of the package's
-// graphs fit in 32 bits (manual, section "Architecture": at most 2^30 - 2 points).
-struct Hop_queue_entry
-{
-  double length;
-  std::uint32_t hops, vertex;
-  // the order of the queue: shorter first, then fewer edges, then the smaller vertex
-  bool operator>(const Hop_queue_entry& e) const
-  {
-    return length != e.length ? length > e.length : (hops != e.hops ? hops > e.hops : vertex > e.vertex);
-  }
-};
-
 // Dijkstra's algorithm on path lengths from `source`, ties in length broken by fewer edges, then
 // by the smaller predecessor; the hop count rides along, so that the hop-weighted distance
 // (length times hops, manual, section "Hop-Weighted Shortest Paths") of every vertex is known when
@@ -55,22 +42,28 @@ struct Hop_queue_entry
 //   `insert(v)` a new record for an unseen v; one lookup per edge relaxed;
 // - `for_each_edge(v, f)` calls `f(w, weight)` for the edges out of v (non-negative weights);
 // - a path is followed only while `admit(length)`;
-// - `on_settled(v, reach)` is called once per reached vertex, by increasing (length, hops);
-// - `heap` is the queue's storage (a binary heap), emptied on return: a caller that searches often
-//   passes the same one, so that the search allocates nothing once it has grown.
+// - `on_settled(v, reach)` is called once per reached vertex, by increasing (length, hops).
 template <class Store, class ForEachEdge, class Admit, class OnSettled>
 void hop_weighted_dijkstra(std::size_t source, Store& store, const ForEachEdge& for_each_edge, const Admit& admit,
-                           const OnSettled& on_settled, std::vector<Hop_queue_entry>& heap)
+                           const OnSettled& on_settled)
 {
-  typedef Hop_queue_entry Entry;
-  const std::greater<Entry> later;
-  heap.clear();
+  // Queue entries of 16 bytes: the vertices and hop counts of the package's graphs fit in 32 bits
+  // (manual, section "Architecture": at most 2^30 - 2 points).
+  struct Entry
+  {
+    double length;
+    std::uint32_t hops, vertex;
+    bool operator>(const Entry& e) const
+    {
+      return length != e.length ? length > e.length : (hops != e.hops ? hops > e.hops : vertex > e.vertex);
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   *store.insert(source) = Hop_record{Hop_reach{0, 0}, source, false};
-  heap.push_back(Entry{0.0, 0, std::uint32_t(source)});
-  while(!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    const Entry top = heap.back();
-    heap.pop_back();
+  queue.push(Entry{0.0, 0, std::uint32_t(source)});
+  while(!queue.empty()) {
+    const Entry top = queue.top();
+    queue.pop();
     const double length = top.length;
     const std::size_t hops = top.hops, v = top.vertex;
     Hop_record* here = store.find(v);
@@ -88,20 +81,10 @@ void hop_weighted_dijkstra(std::size_t source, Store& store, const ForEachEdge& 
       if(better) {
         if(there == nullptr) there = store.insert(w);
         *there = Hop_record{Hop_reach{l, hops + 1}, v, false};
-        heap.push_back(Entry{l, std::uint32_t(hops + 1), std::uint32_t(w)});
-        std::push_heap(heap.begin(), heap.end(), later);
+        queue.push(Entry{l, std::uint32_t(hops + 1), std::uint32_t(w)});
       }
     });
   }
-}
-
-// The same with a queue of its own.
-template <class Store, class ForEachEdge, class Admit, class OnSettled>
-void hop_weighted_dijkstra(std::size_t source, Store& store, const ForEachEdge& for_each_edge, const Admit& admit,
-                           const OnSettled& on_settled)
-{
-  std::vector<Hop_queue_entry> heap;
-  hop_weighted_dijkstra(source, store, for_each_edge, admit, on_settled, heap);
 }
 
 } // namespace internal

@@ -55,7 +55,14 @@ public:
   {
     const std::size_t n = size();
     representative_ = representatives(n, g.duplicate_groups);
-    members_ = site_members(n, g.duplicate_groups);
+    // the members of each site side by side, in the cloud's order (a site alone is its own member),
+    // so that a search reads them from nearby memory
+    member_start_.assign(n + 1, 0);
+    for(const std::size_t r : representative_) ++member_start_[r + 1];
+    for(std::size_t i = 0; i < n; ++i) member_start_[i + 1] += member_start_[i];
+    member_.resize(n);
+    std::vector<std::uint32_t> fill(member_start_.begin(), member_start_.end() - 1);
+    for(std::size_t i = 0; i < n; ++i) member_[fill[representative_[i]]++] = std::uint32_t(i);
     start_.assign(n + 1, 0);
     std::vector<Edge> real = g.real_edges();
     if(g.radius.size() == n) {
@@ -101,8 +108,18 @@ public:
   double radius(std::size_t i) const { return radius_[i]; }
   // whether point i (its representative) has no edge
   bool isolated(std::size_t i) const { return start_[representative_[i]] == start_[representative_[i] + 1]; }
-  // the members of the group of coincident points of representative v (v alone if it has none)
-  const std::vector<std::size_t>& members(std::size_t v) const { return members_[v]; }
+  // the members of the group of coincident points of representative v (v alone if it has none),
+  // ascending
+  struct Members
+  {
+    const std::uint32_t *first, *last;
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return last; }
+  };
+  Members members(std::size_t v) const
+  {
+    return Members{member_.data() + member_start_[v], member_.data() + member_start_[v + 1]};
+  }
   const std::vector<double>& coordinates() const { return coordinates_; }
   const double* at(std::size_t i) const { return coordinates_.data() + 3 * i; }
   std::size_t representative(std::size_t i) const { return representative_[i]; }
@@ -215,7 +232,8 @@ public:
 private:
   std::vector<double> coordinates_;               // 3 per point
   std::vector<std::size_t> representative_;       // the lowest index of each point's group of coincident points
-  std::vector<std::vector<std::size_t>> members_; // of each representative
+  std::vector<std::uint32_t> member_start_;       // the members of representative v: member_[member_start_[v] ..
+  std::vector<std::uint32_t> member_;             //   member_start_[v + 1]), empty for the others
   std::vector<std::size_t> start_;                // adjacency (CSR) of the real edges
   std::vector<std::uint32_t> neighbor_;
   std::vector<double> length_;

@@ -8,7 +8,6 @@
 #ifndef CGAL_PROXIMITY_GRAPHS_INTERNAL_SURFACE_GEODESIC_SEARCH_H
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_SURFACE_GEODESIC_SEARCH_H
 
-#include <CGAL/Proximity_graphs/internal/algorithms/Hop_weighted_dijkstra.h>
 #include <CGAL/Proximity_graphs/internal/surface/Cloud_graph.h>
 
 #include <algorithm>
@@ -33,14 +32,25 @@ struct Geodesic_source
   double to_first = 0, to_second = 0; // |p^ - p1*|, |p^ - p2*|
 };
 
+// What a geodesic search knows of a cloud point it has seen: its squared straight distance to the
+// anchor, whether that is within the search's ball, the shortest path length found so far, and
+// whether it waits in the queue.
+struct Geodesic_record
+{
+  double straight2;
+  double path;
+  bool inside;
+  bool queued;
+};
+
 // A geodesic search's memory, one per thread and reused by every search of that thread, so that a
-// search allocates nothing once its buffers have grown: the record of each vertex seen is found
-// through a stamp per vertex of the cloud (no hashing, no scan of the seen ones), and the queue's
-// heap is kept. A search starts a new generation of stamps instead of clearing them.
+// search allocates nothing once its buffers have grown: the record of each point seen is found
+// through a stamp per point of the cloud (no hashing, no scan of the seen ones), and the queue is
+// kept. A search starts a new generation of stamps instead of clearing them.
 class Geodesic_scratch
 {
 public:
-  // prepares a search over vertices 0 .. n - 1
+  // prepares a search over points 0 .. n - 1
   void begin(std::size_t n)
   {
     if(stamp_.size() < n) {
@@ -53,16 +63,24 @@ public:
       generation_ = 1;
     }
     record_.clear();
+    queue_.clear();
   }
-  Hop_record* find(std::size_t v) { return stamp_[v] == generation_ ? &record_[slot_[v]] : nullptr; }
-  Hop_record* insert(std::size_t v)
+  // the record of point v, nullptr if it was not seen
+  Geodesic_record* find(std::size_t v) { return stamp_[v] == generation_ ? &record_[slot_[v]] : nullptr; }
+  Geodesic_record* insert(std::size_t v)
   {
     stamp_[v] = generation_;
     slot_[v] = std::uint32_t(record_.size());
     record_.emplace_back();
+    vertex_of_.resize(record_.size());
+    vertex_of_.back() = std::uint32_t(v);
     return &record_.back();
   }
-  std::vector<Hop_queue_entry>& heap() { return heap_; }
+  // the points seen, in the order seen, and their records
+  std::size_t seen() const { return record_.size(); }
+  std::size_t vertex(std::size_t k) const { return vertex_of_[k]; }
+  const Geodesic_record& record(std::size_t k) const { return record_[k]; }
+  std::vector<std::uint32_t>& queue() { return queue_; }
 
   // the calling thread's scratch
   static Geodesic_scratch& of_this_thread()
@@ -74,8 +92,9 @@ public:
 private:
   std::vector<std::uint32_t> stamp_, slot_;
   std::uint32_t generation_ = 0;
-  std::vector<Hop_record> record_;
-  std::vector<Hop_queue_entry> heap_;
+  std::vector<Geodesic_record> record_;
+  std::vector<std::uint32_t> vertex_of_;
+  std::vector<std::uint32_t> queue_;
 };
 
 // How much longer than the straight distance the graph path to a cloud point may be before it, and
@@ -85,18 +104,16 @@ private:
 constexpr double geodesic_path_factor = 2;
 
 // Calls add(i, d) for every cloud point i with d = max(|anchor - p_i|, P_i / 2) - |anchor - p^| within
-// `support` (d at least 0), P_i the length of the shortest graph path from the anchor to p_i that
-// enters the graph at p1* or p2* (|anchor - p1*| + path from p1*, or the same from p2*) and whose
-// vertices all lie within the support (widened by |anchor - p^|) of the anchor: one Dijkstra search
-// from a virtual source joined to p1* and p2*, over the vertices of that ball, cut where the path
-// exceeds twice the widened support (d is then beyond the support). The points are reached by
-// increasing path length.
+// `support` (d at least 0), P_i the length of the
+// shortest graph path from the anchor to p_i that enters the graph at p1* or p2* (|anchor - p1*| +
+// path from p1*, or the same from p2*) and whose points all lie within the support, widened by
+// |anchor - p^|, of the anchor; paths longer than twice the widened support are not followed (d is then beyond
+// the support).
 template <class Add>
 void geodesic_neighbors(const Cloud_graph& graph, const Geodesic_source& loc, double support, const Add& add)
 {
   Geodesic_scratch& scratch = Geodesic_scratch::of_this_thread();
-  const std::size_t n = graph.size(), virtual_source = n;
-  scratch.begin(n + 1);
+  scratch.begin(graph.size());
   const double* x = loc.anchor;
   // The kernel's argument is that distance less the anchor's distance to p^ (a point of the graph):
   // where the anchor lies in a gap of the sampling, the weights reach as far past the gap as they
@@ -111,29 +128,53 @@ void geodesic_neighbors(const Cloud_graph& graph, const Geodesic_source& loc, do
   const double gap = std::sqrt(gap2);
   support += gap;
   const double support2 = support * support;
-  const auto straight2 = [&](std::size_t v) { return Cloud_graph::squared_distance(x, graph.at(v)); };
-  const double first_offset = std::sqrt(straight2(loc.first)), second_offset = std::sqrt(straight2(loc.second));
-  hop_weighted_dijkstra(
-    virtual_source, scratch,
-    [&](std::size_t v, const auto& f) {
-      if(v == virtual_source) {
-        f(loc.first, first_offset);
-        if(loc.second != loc.first) f(loc.second, second_offset);
-        return;
-      }
-      for(std::size_t k = graph.edges_begin(v); k < graph.edges_end(v); ++k) {
-        const std::size_t w = graph.neighbor(k);
-        if(straight2(w) <= support2) f(w, graph.length(k));
-      }
-    },
-    [&](double length) { return !(length > geodesic_path_factor * support); },
-    [&](std::size_t v, const Hop_reach& reach) {
-      if(v == virtual_source) return;
-      const double d = (std::max)(std::sqrt(straight2(v)), reach.length / geodesic_path_factor);
-      if(d <= support)
-        for(std::size_t member : graph.members(v)) add(member, (std::max)(0.0, d - gap));
-    },
-    scratch.heap());
+  const double limit = geodesic_path_factor * support;
+  // The shortest paths by label correction: a first-in first-out queue, a point queued again when
+  // a shorter path reaches it. The lengths are the exact shortest ones (those of Dijkstra's
+  // algorithm); on these small near-planar neighbourhoods the queue's order finds nearly all of
+  // them at the first visit, and no priority queue is needed.
+  std::vector<std::uint32_t>& queue = scratch.queue();
+  const auto reach = [&](std::size_t w, double path) {
+    if(path > limit) return;
+    Geodesic_record* r = scratch.find(w);
+    if(r == nullptr) {
+      r = scratch.insert(w);
+      r->straight2 = Cloud_graph::squared_distance(x, graph.at(w));
+      r->inside = r->straight2 <= support2;
+      r->path = path;
+      r->queued = r->inside;
+      if(r->inside) queue.push_back(std::uint32_t(w));
+      return;
+    }
+    if(!r->inside || !(path < r->path)) return;
+    r->path = path;
+    if(!r->queued) {
+      r->queued = true;
+      queue.push_back(std::uint32_t(w));
+    }
+  };
+  reach(loc.first, std::sqrt(Cloud_graph::squared_distance(x, graph.at(loc.first))));
+  if(loc.second != loc.first) reach(loc.second, std::sqrt(Cloud_graph::squared_distance(x, graph.at(loc.second))));
+  // p1* and p2* start the paths even when they lie outside the ball
+  for(const std::size_t seed : {loc.first, loc.second})
+    if(Geodesic_record* r = scratch.find(seed); r != nullptr && !r->inside) {
+      r->inside = r->queued = true;
+      queue.push_back(std::uint32_t(seed));
+    }
+  for(std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t v = queue[head];
+    Geodesic_record* r = scratch.find(v);
+    r->queued = false;
+    const double path = r->path;
+    for(std::size_t k = graph.edges_begin(v); k < graph.edges_end(v); ++k) reach(graph.neighbor(k), path + graph.length(k));
+  }
+  for(std::size_t k = 0; k < scratch.seen(); ++k) {
+    const Geodesic_record& r = scratch.record(k);
+    if(!r.inside) continue;
+    const double d = (std::max)(std::sqrt(r.straight2), r.path / geodesic_path_factor);
+    if(d <= support)
+      for(std::size_t member : graph.members(scratch.vertex(k))) add(member, (std::max)(0.0, d - gap));
+  }
 }
 
 } // namespace internal
