@@ -203,7 +203,7 @@ public:
     /// the point on the surface, nothing if the projection failed
     std::optional<Point_3> point;
     /// how it ended: `point` is set exactly when it is `Projection_status::converged`
-    Projection_status status = Projection_status::converged;
+    Projection_status status = Projection_status::no_convergence;
     /// with `Projection_status::no_support`: how the weighted points spread where no plane was fitted
     Surface_fit fit = Surface_fit::plane;
     /// the number of evaluations of f it took
@@ -785,8 +785,6 @@ private:
         best_on_edge = d2;
         loc.second = graph_.neighbor(k);
         loc.along = t;
-        loc.to_first = t * graph_.length(k);
-        loc.to_second = (1 - t) * graph_.length(k);
       }
     }
     const double r = double(options_.r);

@@ -29,7 +29,6 @@ struct Geodesic_source
   double anchor[3] = {0, 0, 0};
   std::size_t first = 0, second = 0;  // p1* and p2*
   double along = 0;                   // |p^ - p1*| / |p2* - p1*|
-  double to_first = 0, to_second = 0; // |p^ - p1*|, |p^ - p2*|
 };
 
 // What a geodesic search knows of a cloud point it has seen: its squared straight distance to the
