@@ -25,6 +25,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -893,4 +894,43 @@ TEST_CASE("surface: projections near a hole, between two sheets and inside a thi
     REQUIRE(p.point);
     CHECK(std::min(std::abs(p.point->z()), std::abs(p.point->z() - 0.05)) < 1e-3);
   }
+}
+
+TEST_CASE("surface: queries from several threads at once give the sequential results", "[surface][threads]")
+{
+  // Each thread keeps its own search buffers (manual, section "What the Graph Does"): the same
+  // queries evaluated and projected concurrently, in different orders, give the same values to
+  // the bit.
+  std::mt19937_64 g(44);
+  const std::vector<Point_3> cloud = noisy_unit_sphere(4000, 0.004, g);
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<Point_3> queries;
+  for(int i = 0; i < 600; ++i) {
+    const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
+    const double r = 1 + 0.1 * normal(g);
+    queries.emplace_back(r * x / l, r * y / l, r * z / l);
+  }
+  const PG::Point_set_surface_3<> surface(cloud);
+  std::vector<double> expected;
+  std::vector<std::optional<Point_3>> projected;
+  for(const Point_3& q : queries) {
+    expected.push_back(surface.evaluate(q).raw_value);
+    projected.push_back(surface.project(q));
+  }
+  const std::size_t threads = 4;
+  std::vector<std::size_t> mismatches(threads, 0);
+  std::vector<std::thread> pool;
+  for(std::size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      for(std::size_t k = 0; k < queries.size(); ++k) {
+        const std::size_t i = (k * (2 * t + 1) + t) % queries.size(); // a different order per thread
+        const double f = surface.evaluate(queries[i]).raw_value;
+        const std::optional<Point_3> p = surface.project(queries[i]);
+        const bool same_f = f == expected[i] || (std::isnan(f) && std::isnan(expected[i]));
+        const bool same_p = bool(p) == bool(projected[i]) && (!p || *p == *projected[i]);
+        mismatches[t] += !(same_f && same_p);
+      }
+    });
+  for(std::thread& t : pool) t.join();
+  for(std::size_t t = 0; t < threads; ++t) CHECK(mismatches[t] == 0);
 }
