@@ -181,12 +181,7 @@ TEST_CASE("surface: geodesic weights leave no zero set between close sheets", "[
 TEST_CASE("surface: a plane, its hole, a fixed bandwidth and bad input", "[surface]")
 {
   std::mt19937_64 g(13);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<Point_3> plane;
-  while(plane.size() < 4000) {
-    const double x = u(g), y = u(g);
-    if(x * x + y * y >= 0.16) plane.emplace_back(x, y, 0.0);
-  }
+  const std::vector<Point_3> plane = pg_gen::holed_square(4000, 0.4, 0, g);
   PG::Point_set_surface_options o;
   o.eta = 2;
   const PG::Point_set_surface_3<> surface(plane, o);
@@ -858,11 +853,7 @@ TEST_CASE("surface: projections near a hole, between two sheets and inside a thi
   // A plane with a hole of radius 0.4: queries above the sampled part converge onto it, queries
   // over the middle of the hole end outside the boundary (or outside the domain), never on a
   // point in the hole.
-  std::vector<Point_3> holed;
-  while(holed.size() < 6000) {
-    const double x = u(g), y = u(g);
-    if(x * x + y * y > 0.16) holed.emplace_back(x, y, 0.002 * u(g));
-  }
+  const std::vector<Point_3> holed = pg_gen::holed_square(6000, 0.4, 0.002, g);
   const PG::Point_set_surface_3<> plane(holed);
   std::size_t on_plane = 0, in_hole = 0;
   for(int i = 0; i < 200; ++i) {

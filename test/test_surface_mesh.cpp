@@ -90,12 +90,7 @@ TEST_CASE("surface rays: the first crossing with a noisy sphere, from outside an
 TEST_CASE("surface rays: through the hole of a plane, onto the plane elsewhere", "[surface][ray]")
 {
   std::mt19937_64 g(32);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<Point_3> cloud;
-  while(cloud.size() < 6000) {
-    const double x = u(g), y = u(g);
-    if(x * x + y * y > 0.4 * 0.4) cloud.emplace_back(x, y, 0.002 * u(g));
-  }
+  const std::vector<Point_3> cloud = pg_gen::holed_square(6000, 0.4, 0.002, g);
   const PG::Point_set_surface_3<> surface(cloud);
   // Straight down through the middle of the hole: nothing.
   CHECK_FALSE(surface.intersect(Ray_3(Point_3(0, 0, 1), Point_3(0, 0, 0))));

@@ -32,6 +32,20 @@ inline std::vector<CGAL::Epick::Point_3> noisy_unit_sphere(std::size_t n, double
   return p;
 }
 
+// n points uniform on the square [-1, 1]^2 of the plane z = 0 outside a hole of radius `hole` about
+// the origin, moved along z by uniform noise in [-noise, noise] (no noise: exactly on the plane).
+inline std::vector<CGAL::Epick::Point_3> holed_square(std::size_t n, double hole, double noise, std::mt19937_64& g)
+{
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<CGAL::Epick::Point_3> p;
+  while(p.size() < n) {
+    const double x = u(g), y = u(g);
+    if(x * x + y * y < hole * hole) continue;
+    p.emplace_back(x, y, noise > 0 ? noise * u(g) : 0.0);
+  }
+  return p;
+}
+
 } // namespace pg_gen
 
 #endif // PG_TEST_SURFACE_SAMPLES_H
