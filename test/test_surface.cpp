@@ -925,3 +925,34 @@ TEST_CASE("surface: queries from several threads at once give the sequential res
   for(std::thread& t : pool) t.join();
   for(std::size_t t = 0; t < threads; ++t) CHECK(mismatches[t] == 0);
 }
+
+TEST_CASE("surface: a given r-SIG with duplicate groups gives the surface built inside", "[surface][projection]")
+{
+  // The surface keeps its cloud in its own order and renames a given graph into it; with
+  // coincident points among the input, both ways must give the same surface to the bit.
+  std::mt19937_64 g(45);
+  std::vector<Point_3> cloud = noisy_unit_sphere(2500, 0.004, g);
+  std::uniform_int_distribution<std::size_t> pick(0, cloud.size() - 1);
+  for(int i = 0; i < 60; ++i) cloud.push_back(cloud[pick(g)]);
+  std::shuffle(cloud.begin(), cloud.end(), g);
+  const PG::Influence_graph graph = PG::make_r_sphere_of_influence_graph(cloud, 3);
+  REQUIRE_FALSE(graph.duplicate_groups.empty());
+  const PG::Point_set_surface_3<> built(cloud), given(cloud, graph);
+  for(std::size_t i = 0; i < cloud.size(); ++i) {
+    CHECK(built.point(i) == cloud[i]);
+    CHECK(given.point(i) == cloud[i]);
+    CHECK(built.spacing(i) == given.spacing(i));
+    CHECK(built.sampling_radius(i) == given.sampling_radius(i));
+  }
+  std::normal_distribution<double> normal(0, 1);
+  for(int i = 0; i < 300; ++i) {
+    const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
+    const Point_3 q((1 + 0.05 * normal(g)) * x / l, (1 + 0.05 * normal(g)) * y / l, (1 + 0.05 * normal(g)) * z / l);
+    const auto a = built.evaluate(q), b = given.evaluate(q);
+    CHECK(a.raw_value == b.raw_value);
+    CHECK(a.support == b.support);
+    const auto pa = built.projection(q), pb = given.projection(q);
+    CHECK(pa.status == pb.status);
+    CHECK(pa.point == pb.point);
+  }
+}
