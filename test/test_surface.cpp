@@ -956,3 +956,41 @@ TEST_CASE("surface: a given r-SIG with duplicate groups gives the surface built 
     CHECK(pa.point == pb.point);
   }
 }
+
+TEST_CASE("surface: the evaluation budget of a projection, and given normals of coincident points", "[surface][projection]")
+{
+  typedef CGAL::Epick::Vector_3 Vector_3;
+  std::mt19937_64 g(46);
+  std::normal_distribution<double> normal(0, 1);
+  // No projection makes more than max_iterations evaluations, bisections included.
+  const std::vector<Point_3> cloud = noisy_unit_sphere(3000, 0.004, g);
+  const PG::Point_set_surface_3<> surface(cloud);
+  for(std::size_t budget : {std::size_t(2), std::size_t(4), std::size_t(10)}) {
+    std::size_t over = 0;
+    for(int i = 0; i < 3000; ++i) {
+      const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
+      const double r = 1 + 0.1 * normal(g);
+      const auto p = surface.projection(Point_3(r * x / l, r * y / l, r * z / l), budget);
+      over += p.evaluations > budget;
+      CHECK(bool(p.point) == (p.status == PG::Projection_status::converged));
+    }
+    CHECK(over == 0);
+  }
+  // A point given twice with opposite normals: the first one in the input orients the site,
+  // wherever the surface's own order puts the copies.
+  std::vector<std::pair<Point_3, Vector_3>> sphere;
+  for(int i = 0; i < 500; ++i) {
+    const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
+    const Point_3 p(x / l, y / l, z / l);
+    sphere.push_back({p, p - CGAL::ORIGIN});
+  }
+  for(std::size_t d = 0; d < 500; d += 25) {
+    auto twice = sphere;
+    twice.push_back({sphere[d].first, -sphere[d].second});
+    const PG::Point_set_surface_3<> oriented(
+      twice, {},
+      CGAL::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Point_3, Vector_3>>())
+        .normal_map(CGAL::Second_of_pair_property_map<std::pair<Point_3, Vector_3>>()));
+    CHECK(oriented.evaluate(sphere[d].first + 0.001 * sphere[d].second).normal * sphere[d].second > 0);
+  }
+}

@@ -442,13 +442,14 @@ public:
         if(std::abs(e.raw_value) <= tolerance * e.sampling_radius) return finish(y, e);
         if(previous && !(std::abs(e.raw_value) < std::abs(previous_f))) {
           if((previous_f < 0) != (e.raw_value < 0)) { // f jumps across zero between the two
-            const auto [zero, z] = bisect(*previous, previous_f, y, tolerance, result.evaluations);
-            if(z.fit != Surface_fit::plane) {
-              result.fit = z.fit;
+            const Bisection zero = bisect(*previous, previous_f, y, tolerance, result.evaluations, max_iterations);
+            if(zero.at.fit != Surface_fit::plane) {
+              result.fit = zero.at.fit;
               return fail(Projection_status::no_support);
             }
-            if(!(std::abs(z.raw_value) <= 0.1 * z.sampling_radius)) return fail(Projection_status::no_convergence);
-            return finish(zero, z);
+            if(!zero.narrowed || !(std::abs(zero.at.raw_value) <= 0.1 * zero.at.sampling_radius))
+              return fail(Projection_status::no_convergence);
+            return finish(zero.point, zero.at);
           }
           damping *= 0.5; // the same side, farther: the step was too long, or f jumps away from zero
           if(damping < 1.0 / 64) {
@@ -536,8 +537,11 @@ public:
       // (where f is not defined, no plane is either: no crossing there)
       if(!std::isnan(here.raw_value) && !std::isnan(next.raw_value) && (here.raw_value < 0) != (next.raw_value < 0)) {
         std::size_t evaluations = 0;
-        const auto [zero, z] = bisect(at_distance(t), here.raw_value, at_distance(next_t), tolerance, evaluations);
-        if(z.inside && z.fit == Surface_fit::plane && std::abs(z.raw_value) <= 0.1 * z.sampling_radius) return zero;
+        const Bisection zero = bisect(at_distance(t), here.raw_value, at_distance(next_t), tolerance, evaluations,
+                                      std::numeric_limits<std::size_t>::max());
+        const Evaluation& z = zero.at;
+        if(zero.narrowed && z.inside && z.fit == Surface_fit::plane && std::abs(z.raw_value) <= 0.1 * z.sampling_radius)
+          return zero.point;
       }
       t = next_t;
       here = next;
@@ -680,33 +684,49 @@ private:
 
   static double squared_distance(const double* a, const double* b) { return internal::Cloud_graph::squared_distance(a, b); }
 
+  // What a bisection found: the point, the evaluation there, and whether the bracket was narrowed
+  // to the tolerance.
+  struct Bisection
+  {
+    Point_3 point;
+    Evaluation at;
+    bool narrowed = false;
+  };
+
   // Bisection of the segment [a, b], with f(a) of sign opposite to f(b), down to `tolerance` times the
-  // sampling density: the point found and the evaluation there (counted in `evaluations`).
-  std::pair<Point_3, Evaluation> bisect(const Point_3& a, double fa, const Point_3& b, double tolerance,
-                                        std::size_t& evaluations) const
+  // sampling density (or to adjacent doubles), while `evaluations` (counted here) stays below
+  // `budget`; it stops at a location that fits no plane and returns that one.
+  Bisection bisect(const Point_3& a, double fa, const Point_3& b, double tolerance, std::size_t& evaluations,
+                   std::size_t budget) const
   {
     Point_3 lo = a, hi = b;
     const bool lo_negative = fa < 0;
-    Evaluation middle = evaluate(CGAL::midpoint(lo, hi));
-    ++evaluations;
     const auto length = [](const Point_3& p, const Point_3& q) { // without overflow on huge clouds
       return std::hypot(CGAL::to_double(q.x() - p.x()), CGAL::to_double(q.y() - p.y()), CGAL::to_double(q.z() - p.z()));
     };
-    for(int i = 0; i < 200 && length(lo, hi) > tolerance * middle.sampling_radius; ++i) {
-      const Point_3 m = CGAL::midpoint(lo, hi);
-      middle = evaluate(m);
+    Bisection result{CGAL::midpoint(lo, hi), Evaluation(), false};
+    for(int i = 0; i < 200 && evaluations < budget; ++i) {
+      result.point = CGAL::midpoint(lo, hi);
+      result.at = evaluate(result.point);
       ++evaluations;
-      ((middle.raw_value < 0) == lo_negative ? lo : hi) = m;
+      if(result.at.fit != Surface_fit::plane) return result;
+      // narrow enough, or as narrow as doubles allow
+      if(length(lo, hi) <= tolerance * result.at.sampling_radius || result.point == lo || result.point == hi) {
+        result.narrowed = true;
+        return result;
+      }
+      ((result.at.raw_value < 0) == lo_negative ? lo : hi) = result.point;
     }
-    const Point_3 zero = CGAL::midpoint(lo, hi);
-    ++evaluations;
-    return {zero, evaluate(zero)};
+    return result;
   }
 
   template <class PointRange, class NormalMap>
   void take_normals(const PointRange& points, const NormalMap& normal_map)
   {
+    // A group of coincident points is read through its representative, which takes the normal of
+    // the group's first point in the input (the surface's own order would pick an arbitrary one).
     oriented_.assign(3 * size(), 0.0);
+    std::vector<char> given(size(), 0);
     std::size_t i = 0;
     for(const auto& value : points) {
       const auto& v = get(normal_map, value);
@@ -714,7 +734,11 @@ private:
         internal::unit_vector(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
       if(!unit)
         throw Invalid_input("the normal of the " + internal::ordinal(i + 1) + " point is zero or not finite", i);
-      for(std::size_t k = 0; k < 3; ++k) oriented_[3 * rank_[i] + k] = (*unit)[k];
+      const std::size_t r = graph_.representative(rank_[i]);
+      if(!given[r]) {
+        given[r] = 1;
+        for(std::size_t k = 0; k < 3; ++k) oriented_[3 * r + k] = (*unit)[k];
+      }
       ++i;
     }
   }
