@@ -94,21 +94,26 @@ sfault_line() {
   printf '# beside the line\n1 0.5 0\n\n0.3 0.2 0.5\n2.5 1.25 -0.5\n' >queries.xyz
 }
 
+# expect_line_warnings W2 W4 W5: stderr is exactly the warnings W2, W4 and W5 for the query lines
+# 2, 4 and 5 of queries.xyz (those of sfault_line), in that order.
+expect_line_warnings() {
+  printf 'queries.xyz:2: warning: %s\nqueries.xyz:4: warning: %s\nqueries.xyz:5: warning: %s\n' "$1" "$2" "$3" >expected_err
+  cmp -s err expected_err || { fail "unexpected warnings: $(cat err)"; return 1; }
+}
+
 case_surface_collinear_evaluate() {
   sfault_line
   sfault_run evaluate line.xyz queries.xyz
   expect_rc 0 || return
   expect_out 'nan\nnan\nnan\n' || return
   local why='no plane fits the cloud near this query (the cloud points weighted there lie on one line) and no oriented normal is known there: f is not defined (nan)'
-  printf 'queries.xyz:2: warning: %s\nqueries.xyz:4: warning: %s\nqueries.xyz:5: warning: %s\n' "$why" "$why" "$why" >expected_err
-  cmp -s err expected_err || fail "unexpected warnings: $(cat err)"
+  expect_line_warnings "$why" "$why" "$why" || return
   # --quiet keeps the warnings: they are about the answers, not progress. With Euclidean weights
   # the query 0.5 away from the line has only its nearest point within reach.
   sfault_run evaluate --quiet --distance euclidean line.xyz queries.xyz
   expect_rc 0 && expect_out 'nan\nnan\nnan\n' || return
   local alone='no plane fits the cloud near this query (the cloud points weighted there are all at one place) and no oriented normal is known there: f is not defined (nan)'
-  printf 'queries.xyz:2: warning: %s\nqueries.xyz:4: warning: %s\nqueries.xyz:5: warning: %s\n' "$why" "$alone" "$why" >expected_err
-  cmp -s err expected_err || fail "unexpected warnings with --quiet: $(cat err)"
+  expect_line_warnings "$why" "$alone" "$why"
 }
 
 case_surface_collinear_project() {
@@ -117,8 +122,7 @@ case_surface_collinear_project() {
   expect_rc 0 || return
   expect_out 'nan nan nan\nnan nan nan\nnan nan nan\n' || return
   local why='no plane fits the cloud on the way from this query to the surface (the cloud points weighted there lie on one line): not projected (nan nan nan)'
-  printf 'queries.xyz:2: warning: %s\nqueries.xyz:4: warning: %s\nqueries.xyz:5: warning: %s\n' "$why" "$why" "$why" >expected_err
-  cmp -s err expected_err || fail "unexpected warnings: $(cat err)"
+  expect_line_warnings "$why" "$why" "$why" || return
   # Written with six digits the row is off its line by rounding: still no plane.
   awk 'BEGIN { for(i = 0; i < 50; ++i) printf "%g %g %g\n", 0.12345678 * i, 0.061728 * i, -0.024691 * i }' >line6.xyz
   sfault_run project line6.xyz queries.xyz

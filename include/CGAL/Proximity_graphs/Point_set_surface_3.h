@@ -400,7 +400,8 @@ public:
       result.point.reset();
       return result;
     };
-    const Nearest start = nearest(scaled(x));
+    const std::array<double, 3> qx = scaled(x);
+    const Nearest start = nearest(qx);
     if(graph_.isolated(start.index)) {
       result.fit = Surface_fit::point;
       return fail(Projection_status::no_support);
@@ -412,7 +413,6 @@ public:
       if(!e.inside) return fail(Projection_status::outside_boundary);
       const std::array<double, 3> qy = scaled(y);
       const Nearest near = nearest(qy);
-      const std::array<double, 3> qx = scaled(x);
       const double moved = std::sqrt(squared_distance(qx.data(), qy.data()));
       if(!(near.distance <= 2 * graph_.mean_edge(near.index)) || !(moved <= start.distance + 2 * start_spacing))
         return fail(Projection_status::no_convergence);
@@ -422,9 +422,8 @@ public:
     };
     Point_3 y = x;
     if(fits_.has_plane(start.index)) {
-      const std::array<double, 3> q = scaled(x);
       double foot[3];
-      fits_.foot(start.index, fits_.centroid(start.index), q.data(), foot);
+      fits_.foot(start.index, fits_.centroid(start.index), qx.data(), foot);
       y = Point_3(outer(foot[0]), outer(foot[1]), outer(foot[2]));
     }
     // The steps from y; where they stall at a jump of f, once more from p1* itself.

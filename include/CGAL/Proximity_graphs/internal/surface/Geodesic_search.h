@@ -62,6 +62,7 @@ public:
       generation_ = 1;
     }
     record_.clear();
+    vertex_of_.clear();
     queue_.clear();
   }
   // the record of point v, nullptr if it was not seen
@@ -71,8 +72,7 @@ public:
     stamp_[v] = generation_;
     slot_[v] = std::uint32_t(record_.size());
     record_.emplace_back();
-    vertex_of_.resize(record_.size());
-    vertex_of_.back() = std::uint32_t(v);
+    vertex_of_.push_back(std::uint32_t(v));
     return &record_.back();
   }
   // the points seen, in the order seen, and their records

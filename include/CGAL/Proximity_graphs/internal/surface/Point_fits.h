@@ -100,9 +100,8 @@ public:
   // normal, into `foot`; x itself if v has no plane
   void foot(std::size_t v, const double* through, const double* x, double* foot) const
   {
-    const double* c = through;
     const double* nv = normal(v);
-    const double t = (x[0] - c[0]) * nv[0] + (x[1] - c[1]) * nv[1] + (x[2] - c[2]) * nv[2];
+    const double t = (x[0] - through[0]) * nv[0] + (x[1] - through[1]) * nv[1] + (x[2] - through[2]) * nv[2];
     for(int k = 0; k < 3; ++k) foot[k] = x[k] - t * nv[k];
   }
 
