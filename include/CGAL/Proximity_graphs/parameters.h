@@ -13,6 +13,8 @@
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/Neighborhood.h>
 
+#include <cstddef>
+
 namespace CGAL {
 namespace Proximity_graphs {
 
@@ -23,6 +25,8 @@ enum duplicate_groups_output_t { duplicate_groups_output };
 enum strict_t { strict };
 enum prune_factor_t { prune_factor };
 enum spatial_index_t { spatial_index };
+enum pca_neighbors_t { pca_neighbors };
+enum minimum_axis_ratio_t { minimum_axis_ratio };
 } // namespace internal_np
 
 /*!
@@ -66,6 +70,12 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   /// chooses the search structure of the grid-based graphs (default `Spatial_index::automatic`)
   Named_parameters<Spatial_index, internal_np::spatial_index_t, Cgal_chain>
   spatial_index(Spatial_index s) const { return {s, *this}; }
+  /// adds the number of nearest sites that orient an ellipsoid of influence (default 16)
+  Named_parameters<std::size_t, internal_np::pca_neighbors_t, Cgal_chain>
+  pca_neighbors(std::size_t k) const { return {k, *this}; }
+  /// adds the smallest ratio of an ellipsoid of influence's semi-axis to its longest one (default 1/8)
+  Named_parameters<double, internal_np::minimum_axis_ratio_t, Cgal_chain>
+  minimum_axis_ratio(double ratio) const { return {ratio, *this}; }
 };
 
 /// Named parameters of the package; all of \cgal's named parameters are available here too.
@@ -121,6 +131,22 @@ Default: `Spatial_index::automatic`. The output does not depend on it.
 */
 inline Named_parameters<Spatial_index, internal_np::spatial_index_t>
 spatial_index(Spatial_index s) { return Named_parameters<Spatial_index, internal_np::spatial_index_t>(s); }
+
+/*!
+\ingroup PkgProximityGraphsRef
+The number k of nearest other sites whose covariance (with the point itself) orients the ellipsoid
+of influence of a point, at least 1. Default: 16.
+*/
+inline Named_parameters<std::size_t, internal_np::pca_neighbors_t>
+pca_neighbors(std::size_t k) { return Named_parameters<std::size_t, internal_np::pca_neighbors_t>(k); }
+
+/*!
+\ingroup PkgProximityGraphsRef
+The smallest ratio of a semi-axis of an ellipsoid of influence to its longest one, in (0, 1]; 1
+makes every ellipsoid the sphere of influence. Default: 1/8.
+*/
+inline Named_parameters<double, internal_np::minimum_axis_ratio_t>
+minimum_axis_ratio(double ratio) { return Named_parameters<double, internal_np::minimum_axis_ratio_t>(ratio); }
 
 } // namespace parameters
 } // namespace Proximity_graphs

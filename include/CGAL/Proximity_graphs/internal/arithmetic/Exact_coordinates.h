@@ -17,6 +17,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -180,6 +181,48 @@ public:
       const auto a = squared_distance(cv, p, q), b = squared_distance(cv, p, wp), c = squared_distance(cv, q, wq);
       const auto s = a - b - c;
       return s * s - 4 * b * c;
+    }));
+  }
+
+  // d(p,q) against rho_p + rho_q, the radii in the direction w = q - p of the ellipsoids
+  // (x - p)^T S_p (x - p) <= s_p^2 D(p,wp) and the same at q (manual, section "The Ellipsoid Test
+  // Without Square Roots"). The shapes (d x d, row-major) and scales are doubles, taken exactly.
+  // With N_p = w^T S_p w and M_p = s_p^2 D(p,wp), rho_p^2 = |w|^2 M_p / N_p, so d(p,q) <= rho_p
+  // + rho_q iff 1 <= sqrt(M_p / N_p) + sqrt(M_q / N_q); with T = N_p N_q - N_p M_q - N_q M_p this
+  // is T <= 0 or T^2 <= 4 N_p N_q M_p M_q, and equality iff T >= 0 and T^2 = 4 N_p N_q M_p M_q.
+  Comparison_result compare_distance_to_ellipsoid_sum(std::size_t p, std::size_t wp, const double* shape_p, double scale_p,
+                                                      std::size_t q, std::size_t wq, const double* shape_q,
+                                                      double scale_q) const
+  {
+    const auto terms = [&](const auto& cv) {
+      const auto form = [&](const double* shape) {
+        auto n = cv(FT(0));
+        for(int j = 0; j < d_; ++j) {
+          const auto wj = cv(coordinate(q, j)) - cv(coordinate(p, j));
+          auto row = cv(FT(shape[std::size_t(j) * std::size_t(d_) + std::size_t(j)])) * wj;
+          for(int k = j + 1; k < d_; ++k) {
+            const auto wk = cv(coordinate(q, k)) - cv(coordinate(p, k));
+            const auto two_s = cv(FT(2 * shape[std::size_t(j) * std::size_t(d_) + std::size_t(k)]));
+            row = row + two_s * wk;
+          }
+          n = n + row * wj;
+        }
+        return n;
+      };
+      const auto sp = cv(FT(scale_p)), sq = cv(FT(scale_q));
+      const auto np = form(shape_p), nq = form(shape_q);
+      const auto mp = sp * sp * squared_distance(cv, p, wp), mq = sq * sq * squared_distance(cv, q, wq);
+      return std::array<decltype(np), 4>{{np, nq, mp, mq}};
+    };
+    const Sign t = sign_of([&](const auto& cv) {
+      const auto x = terms(cv);
+      return x[0] * x[1] - x[0] * x[3] - x[1] * x[2];
+    });
+    if(t == NEGATIVE) return SMALLER;
+    return to_comparison(sign_of([&](const auto& cv) {
+      const auto x = terms(cv);
+      const auto s = x[0] * x[1] - x[0] * x[3] - x[1] * x[2];
+      return s * s - 4 * x[0] * x[1] * x[2] * x[3];
     }));
   }
 

@@ -209,6 +209,12 @@ struct Exact_by_position
   {
     return coordinates->compare_squared_distance(at(p), at(q), radius);
   }
+  Comparison_result compare_distance_to_ellipsoid_sum(std::size_t p, std::size_t wp, const double* shape_p, double scale_p,
+                                                      std::size_t q, std::size_t wq, const double* shape_q,
+                                                      double scale_q) const
+  {
+    return coordinates->compare_distance_to_ellipsoid_sum(at(p), at(wp), shape_p, scale_p, at(q), at(wq), shape_q, scale_q);
+  }
 };
 
 // The distinct sites of a point set in the order of a spatial index (uniform grid or kd-tree) with
@@ -469,22 +475,35 @@ private:
     return 0;
   }
 
-  // The kd-tree variant: d(p,q) <= r_p + r_q <= 2 max(r_p, r_q), so every edge is found by a range
-  // query of radius 2 r from the endpoint with the larger radius. The owner of a pair is decided on
-  // the approximate radii (ties by position), which are the same for both endpoints; the query
-  // radius uses the owner's upper bound, which bounds the other's true radius too.
+  // d(p,q) <= r_p + r_q <= 2 max(r_p, r_q): see `edges_within_reach()`.
   Edge_chunks influence_edges_by_queries(const Radii& r, bool strict) const
   {
+    return edges_within_reach([&](std::size_t p) { return r.upper(p); },
+                              [&](std::size_t p, std::size_t q) { return influence_test(r, p, q, strict); });
+  }
+
+public:
+  // The pairs pq with `test(p, q)` among those with d(p,q) <= reach(p) + reach(q), `reach(p)` an
+  // upper bound in frame units (of the radius of influence, or of an ellipsoid of influence), as
+  // position pairs. Since reach(p) + reach(q) <= 2 max(reach(p), reach(q)), every such pair is
+  // found by a range query of radius 2 reach from the endpoint with the larger reach, its owner
+  // (ties by position), which tests it; each pair is tested once.
+  template <class Reach, class Test>
+  Edge_chunks edges_within_reach(const Reach& reach, const Test& test) const
+  {
     return collect_edges(size(), [&](std::size_t p, std::vector<Local_edge>& out) {
-      const double bound = frame_.approximate_squared_bound(2 * r.upper(p) * (1 + 4 * Approximate_frame::unit));
+      const double own = reach(p);
+      const double bound = frame_.approximate_squared_bound(2 * own * (1 + 4 * Approximate_frame::unit));
       for_each_in_ball(point(p), bound, [&](std::size_t q, double) {
         if(q == p) return;
-        const bool owner = r.approximate[p] > r.approximate[q] || (r.approximate[p] == r.approximate[q] && p < q);
-        if(owner && influence_test(r, p, q, strict)) out.emplace_back(Id((std::min)(p, q)), Id((std::max)(p, q)));
+        const double other = reach(q);
+        const bool owner = own > other || (own == other && p < q);
+        if(owner && test(p, q)) out.emplace_back(Id((std::min)(p, q)), Id((std::max)(p, q)));
       });
     });
   }
 
+private:
   // Runs `f(item, out)` over items [0, count) in chunks of consecutive items (in parallel when
   // asked). A run of chunks done by one thread writes into the vector of its first chunk, the
   // others stay empty: the concatenation of all, in item order, does not depend on the split.
