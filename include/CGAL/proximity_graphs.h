@@ -40,6 +40,7 @@
 #include <CGAL/Proximity_graphs/relative_neighborhood_graph.h>
 #include <CGAL/Proximity_graphs/shortest_paths.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
+#include <CGAL/Proximity_graphs/ellipsoidal_sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
 #include <CGAL/Proximity_graphs/training_neighborhoods.h>

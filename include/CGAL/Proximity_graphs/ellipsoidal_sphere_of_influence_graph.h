@@ -59,12 +59,12 @@ queries of twice the longest semi-axis (an ellipsoid lies in the ball of its lon
   \cgalParamNBegin{pca_neighbors}
     \cgalParamDescription{k, the number of nearest other sites that orient each ellipsoid}
     \cgalParamType{`std::size_t`, at least 1}
-    \cgalParamDefault{16}
+    \cgalParamDefault{8}
   \cgalParamNEnd
   \cgalParamNBegin{minimum_axis_ratio}
     \cgalParamDescription{ρ, the smallest ratio of a semi-axis to the longest one}
     \cgalParamType{`double` in (0, 1]}
-    \cgalParamDefault{1/8}
+    \cgalParamDefault{1/4}
   \cgalParamNEnd
 \cgalNamedParamsEnd
 

@@ -70,10 +70,10 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   /// chooses the search structure of the grid-based graphs (default `Spatial_index::automatic`)
   Named_parameters<Spatial_index, internal_np::spatial_index_t, Cgal_chain>
   spatial_index(Spatial_index s) const { return {s, *this}; }
-  /// adds the number of nearest sites that orient an ellipsoid of influence (default 16)
+  /// adds the number of nearest sites that orient an ellipsoid of influence (default 8)
   Named_parameters<std::size_t, internal_np::pca_neighbors_t, Cgal_chain>
   pca_neighbors(std::size_t k) const { return {k, *this}; }
-  /// adds the smallest ratio of an ellipsoid of influence's semi-axis to its longest one (default 1/8)
+  /// adds the smallest ratio of an ellipsoid of influence's semi-axis to its longest one (default 1/4)
   Named_parameters<double, internal_np::minimum_axis_ratio_t, Cgal_chain>
   minimum_axis_ratio(double ratio) const { return {ratio, *this}; }
 };
@@ -135,7 +135,7 @@ spatial_index(Spatial_index s) { return Named_parameters<Spatial_index, internal
 /*!
 \ingroup PkgProximityGraphsRef
 The number k of nearest other sites whose covariance (with the point itself) orients the ellipsoid
-of influence of a point, at least 1. Default: 16.
+of influence of a point, at least 1. Default: 8.
 */
 inline Named_parameters<std::size_t, internal_np::pca_neighbors_t>
 pca_neighbors(std::size_t k) { return Named_parameters<std::size_t, internal_np::pca_neighbors_t>(k); }
@@ -143,7 +143,7 @@ pca_neighbors(std::size_t k) { return Named_parameters<std::size_t, internal_np:
 /*!
 \ingroup PkgProximityGraphsRef
 The smallest ratio of a semi-axis of an ellipsoid of influence to its longest one, in (0, 1]; 1
-makes every ellipsoid the sphere of influence. Default: 1/8.
+makes every ellipsoid the sphere of influence. Default: 1/4.
 */
 inline Named_parameters<double, internal_np::minimum_axis_ratio_t>
 minimum_axis_ratio(double ratio) { return Named_parameters<double, internal_np::minimum_axis_ratio_t>(ratio); }

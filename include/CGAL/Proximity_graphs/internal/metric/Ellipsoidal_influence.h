@@ -34,37 +34,53 @@ namespace internal {
 //    absolute row sum, and evaluating w~^T S w~ rounds by at most 2.02 d u |S| |w~|^2;
 //  - with the bounds of r_p from the frame, a = N / (s^2 r_p^2) lies in [a_lo, a_hi], and the
 //    edge condition 1 <= 1/sqrt(a_p) + 1/sqrt(a_q) is decreasing in both.
-template <class Sites>
+// D is the dimension, or 0 for any.
+template <int D, class Sites>
 class Ellipsoid_edge_test
 {
 public:
   Ellipsoid_edge_test(const Sites& sites, const Local_ellipsoids& shapes, const std::vector<double>& radius,
                       const Huge_page_vector<std::uint32_t>& witness, bool strict)
-    : sites_(sites), shapes_(shapes), radius_(radius), witness_(witness), strict_(strict), d_(shapes.dimension()) {}
+    : sites_(sites), shapes_(shapes), witness_(witness), strict_(strict), d_(shapes.dimension()), site_(sites.size())
+  {
+    const Approximate_frame& f = sites.frame();
+    for(std::size_t p = 0; p < sites.size(); ++p) {
+      const double r_low = f.lower(radius[p]), r_high = f.upper(radius[p]), s = shapes.scale(p);
+      Site& t = site_[p];
+      t.reach = shapes.reach(p) * r_high * (1 + 4 * unit);
+      t.m_high = s * s * r_high * r_high * (1 + 8 * unit);
+      t.m_low = s * s * r_low * r_low * (1 - 8 * unit);
+    }
+  }
 
   // an upper bound of the radius of E_p in any direction, frame units
-  double reach(std::size_t p) const { return shapes_.reach(p) * sites_.frame().upper(radius_[p]) * (1 + 4 * unit); }
+  double reach(std::size_t p) const { return site_[p].reach; }
 
-  bool operator()(std::size_t p, std::size_t q) const
+  // `s` is the approximate squared distance of p and q
+  bool operator()(std::size_t p, std::size_t q, double s) const
   {
     const Approximate_frame& f = sites_.frame();
+    const Site& a = site_[p];
+    const Site& b = site_[q];
+    if(s > f.approximate_squared_bound((a.reach + b.reach) * (1 + 4 * unit))) return false;
+    const int d = dimension();
     const double* x = sites_.point(p);
     const double* y = sites_.point(q);
-    double w[max_fixed_dimension], w2 = 0;
+    double small[D > 0 ? D : 16];
     std::vector<double> big;
-    double* v = w;
-    if(d_ > max_fixed_dimension) {
-      big.resize(std::size_t(d_));
-      v = big.data();
+    double* w = small;
+    if(D == 0 && d > 16) {
+      big.resize(std::size_t(d));
+      w = big.data();
     }
-    for(int k = 0; k < d_; ++k) {
-      v[k] = y[k] - x[k];
-      w2 += v[k] * v[k];
+    double w2 = 0;
+    for(int k = 0; k < d; ++k) {
+      w[k] = y[k] - x[k];
+      w2 += w[k] * w[k];
     }
     const double length = std::sqrt(w2);
-    if(f.lower(length) > (reach(p) + reach(q)) * (1 + 4 * unit)) return false;
     const double eps = (f.delta + 2 * unit * length) * (1 + 4 * unit);
-    const Bounds bp = bounds(p, v, w2, length, eps), bq = bounds(q, v, w2, length, eps);
+    const Bounds bp = bounds(p, a, w, w2, length, eps), bq = bounds(q, b, w, w2, length, eps);
     const double inf = std::numeric_limits<double>::infinity();
     const double high = (root_inverse(bp.low, inf) + root_inverse(bq.low, inf)) * (1 + 8 * unit);
     if(high < 1) return false;
@@ -77,57 +93,71 @@ public:
 
 private:
   static constexpr double unit = Approximate_frame::unit;
-  static constexpr int max_fixed_dimension = 16;
 
+  struct Site
+  {
+    double reach, m_high, m_low; // frame units: the reach, and bounds of s^2 r_p^2
+  };
   struct Bounds
   {
     double low, high; // of a = N / (s^2 r^2)
   };
 
+  int dimension() const { return D > 0 ? D : d_; }
   static double root_inverse(double a, double at_zero) { return a > 0 ? 1 / std::sqrt(a) : (a == 0 ? at_zero : 0); }
 
-  Bounds bounds(std::size_t p, const double* w, double w2, double length, double eps) const
+  Bounds bounds(std::size_t p, const Site& t, const double* w, double w2, double length, double eps) const
   {
-    const Approximate_frame& f = sites_.frame();
+    const int d = dimension();
     const double* s = shapes_.shape(p);
     double n = 0;
-    for(int j = 0; j < d_; ++j) {
+    for(int j = 0; j < d; ++j) {
       double row = 0;
-      for(int k = 0; k < d_; ++k) row += s[std::size_t(j) * std::size_t(d_) + std::size_t(k)] * w[k];
+      for(int k = 0; k < d; ++k) row += s[j * d + k] * w[k];
       n += row * w[j];
     }
     const double norm = shapes_.norm(p);
-    const double error = (norm * eps * (2 * length + eps) + 2.02 * double(d_) * unit * norm * w2) * (1 + 8 * unit) +
-                         8 * double(d_) * std::numeric_limits<double>::denorm_min();
-    const double scale = shapes_.scale(p);
-    const double r_low = f.lower(radius_[p]), r_high = f.upper(radius_[p]);
-    const double m_high = scale * scale * r_high * r_high * (1 + 8 * unit);
-    const double m_low = scale * scale * r_low * r_low * (1 - 8 * unit);
+    const double error = (norm * eps * (2 * length + eps) + 2.02 * double(d) * unit * norm * w2) * (1 + 8 * unit) +
+                         8 * double(d) * std::numeric_limits<double>::denorm_min();
     Bounds b;
-    b.low = (n - error) / m_high * (1 - 4 * unit);
-    b.high = m_low > 0 ? (n + error) / m_low * (1 + 4 * unit) : std::numeric_limits<double>::infinity();
+    b.low = (n - error) / t.m_high * (1 - 4 * unit);
+    b.high = t.m_low > 0 ? (n + error) / t.m_low * (1 + 4 * unit) : std::numeric_limits<double>::infinity();
     if(!(b.low > 0)) b.low = 0; // a is positive: S is positive definite and w is not 0
     return b;
   }
 
   const Sites& sites_;
   const Local_ellipsoids& shapes_;
-  const std::vector<double>& radius_;
   const Huge_page_vector<std::uint32_t>& witness_;
   bool strict_;
   int d_;
+  std::vector<Site> site_;
 };
+
+// The ellipsoid edges as position pairs, with the test for the dimension.
+template <class Sites>
+typename Sites::Edge_chunks ellipsoid_edges(const Sites& sites, const Local_ellipsoids& shapes,
+                                            const std::vector<double>& radius,
+                                            const Huge_page_vector<std::uint32_t>& witness, bool strict)
+{
+  const auto run = [&](const auto& test) {
+    return sites.edges_within_reach([&](std::size_t p) { return test.reach(p); }, test);
+  };
+  if(shapes.dimension() == 2) return run(Ellipsoid_edge_test<2, Sites>(sites, shapes, radius, witness, strict));
+  if(shapes.dimension() == 3) return run(Ellipsoid_edge_test<3, Sites>(sites, shapes, radius, witness, strict));
+  return run(Ellipsoid_edge_test<0, Sites>(sites, shapes, radius, witness, strict));
+}
 
 template <class NP>
 std::size_t pca_neighbors_of(const NP& np)
 {
-  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::pca_neighbors), std::size_t(16));
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::pca_neighbors), std::size_t(8));
 }
 
 template <class NP>
 double minimum_axis_ratio_of(const NP& np)
 {
-  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::minimum_axis_ratio), 0.125);
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::minimum_axis_ratio), 0.25);
 }
 
 template <class ConcurrencyTag, class PointRange, class NP>
@@ -172,9 +202,7 @@ Ellipsoidal_influence_graph ellipsoidal_sphere_of_influence_graph(const PointRan
   g.pca_neighbors = k;
   g.minimum_axis_ratio = ratio;
   g.duplicate_groups = input.duplicate_groups;
-  typedef std::remove_reference_t<decltype(sites)> Sites;
-  const Ellipsoid_edge_test<Sites> test(sites, shapes, radius, witness, strict_of(np));
-  const auto local = sites.edges_within_reach([&](std::size_t p) { return test.reach(p); }, test);
+  const auto local = ellipsoid_edges(sites, shapes, radius, witness, strict_of(np));
   g.edges = sorted_input_edges<ConcurrencyTag>(local, sites.input_index());
   resize_on_huge_pages(g.is_virtual, g.edges.size());
 

@@ -479,13 +479,13 @@ private:
   Edge_chunks influence_edges_by_queries(const Radii& r, bool strict) const
   {
     return edges_within_reach([&](std::size_t p) { return r.upper(p); },
-                              [&](std::size_t p, std::size_t q) { return influence_test(r, p, q, strict); });
+                              [&](std::size_t p, std::size_t q, double) { return influence_test(r, p, q, strict); });
   }
 
 public:
-  // The pairs pq with `test(p, q)` among those with d(p,q) <= reach(p) + reach(q), `reach(p)` an
-  // upper bound in frame units (of the radius of influence, or of an ellipsoid of influence), as
-  // position pairs. Since reach(p) + reach(q) <= 2 max(reach(p), reach(q)), every such pair is
+  // The pairs pq with `test(p, q, s)` among those with d(p,q) <= reach(p) + reach(q), `reach(p)`
+  // an upper bound in frame units (of the radius of influence, or of an ellipsoid of influence),
+  // s their approximate squared distance, as position pairs. Since reach(p) + reach(q) <= 2 max(reach(p), reach(q)), every such pair is
   // found by a range query of radius 2 reach from the endpoint with the larger reach, its owner
   // (ties by position), which tests it; each pair is tested once.
   template <class Reach, class Test>
@@ -494,11 +494,11 @@ public:
     return collect_edges(size(), [&](std::size_t p, std::vector<Local_edge>& out) {
       const double own = reach(p);
       const double bound = frame_.approximate_squared_bound(2 * own * (1 + 4 * Approximate_frame::unit));
-      for_each_in_ball(point(p), bound, [&](std::size_t q, double) {
+      for_each_in_ball(point(p), bound, [&](std::size_t q, double s) {
         if(q == p) return;
         const double other = reach(q);
         const bool owner = own > other || (own == other && p < q);
-        if(owner && test(p, q)) out.emplace_back(Id((std::min)(p, q)), Id((std::max)(p, q)));
+        if(owner && test(p, q, s)) out.emplace_back(Id((std::min)(p, q)), Id((std::max)(p, q)));
       });
     });
   }

@@ -88,9 +88,11 @@ private:
       for(int k = 0; k < d; ++k) largest = (std::max)(largest, std::abs(neighbor(j)[k] - x[k]));
     int e = 0;
     std::frexp(largest, &e);
+    const bool in_range = e > -1000 && e < 1000;
+    const double factor = in_range ? std::ldexp(1.0, -e) : 1.0;
     const auto offset = [&](std::size_t j) {
       Vector y(d);
-      for(int k = 0; k < d; ++k) y[k] = std::ldexp(neighbor(j)[k] - x[k], -e);
+      for(int k = 0; k < d; ++k) y[k] = in_range ? (neighbor(j)[k] - x[k]) * factor : std::ldexp(neighbor(j)[k] - x[k], -e);
       return y;
     };
     Vector centroid = Vector::Zero(d);
@@ -103,13 +105,23 @@ private:
       c += y * y.transpose();
     }
     c /= m;
-    Eigen::SelfAdjointEigenSolver<Matrix> solver(c);
-    Vector l = solver.eigenvalues();        // ascending
-    Matrix v = solver.eigenvectors();       // columns
-    const bool usable = solver.info() == Eigen::Success && l[d - 1] > 0 && std::isfinite(l[d - 1]);
-    if(!usable) {
-      l = Vector::Ones(d);
-      v = Matrix::Identity(d, d);
+    // A covariance that is a multiple of the identity is isotropic: every t_i is 1 (the sphere).
+    // Otherwise the eigenvectors in closed form in 2D and 3D (they need not be accurate to the
+    // last bits: the ellipsoid is defined by the S computed from them).
+    Vector l = Vector::Ones(d);
+    Matrix v = Matrix::Identity(d, d);
+    bool isotropic = true;
+    for(int j = 0; j < d && isotropic; ++j)
+      for(int k = 0; k < d && isotropic; ++k) isotropic = j == k ? c(j, j) == c(0, 0) : c(j, k) == 0;
+    if(!isotropic) {
+      Eigen::SelfAdjointEigenSolver<Matrix> solver;
+      if constexpr(D == 2 || D == 3) solver.computeDirect(c);
+      else solver.compute(c);
+      const Vector values = solver.eigenvalues(); // ascending
+      if(solver.info() == Eigen::Success && values[d - 1] > 0 && std::isfinite(values[d - 1]) && values.allFinite()) {
+        l = values;
+        v = solver.eigenvectors(); // columns
+      }
     }
     double* t = stretch_.data() + p * std::size_t(d);
     double* a = axes_.data() + p * square();
