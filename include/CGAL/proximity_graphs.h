@@ -13,6 +13,7 @@
 
 #include <CGAL/Proximity_graphs/Duplicates_policy.h>
 #include <CGAL/Proximity_graphs/Edge_list.h>
+#include <CGAL/Proximity_graphs/Ellipsoidal_influence_graph.h>
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 #include <CGAL/Proximity_graphs/Neighborhood.h>
@@ -28,6 +29,7 @@
 #include <CGAL/Proximity_graphs/distance_predicates.h>
 #include <CGAL/Proximity_graphs/duplicate_points.h>
 #include <CGAL/Proximity_graphs/edge_pruning.h>
+#include <CGAL/Proximity_graphs/ellipsoidal_sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/euclidean_minimum_spanning_tree.h>
 #include <CGAL/Proximity_graphs/function_objects.h>
 #include <CGAL/Proximity_graphs/gabriel_graph.h>
@@ -40,7 +42,6 @@
 #include <CGAL/Proximity_graphs/relative_neighborhood_graph.h>
 #include <CGAL/Proximity_graphs/shortest_paths.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
-#include <CGAL/Proximity_graphs/ellipsoidal_sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
 #include <CGAL/Proximity_graphs/training_neighborhoods.h>
