@@ -57,3 +57,9 @@ endif()
 add_executable(evaluate_projection evaluate_projection.cpp)
 target_link_libraries(evaluate_projection PRIVATE Proximity_graphs)
 target_compile_definitions(evaluate_projection PRIVATE PG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# The ellipsoidal r-sphere-of-influence graph against the r-SIG on close sheets (two noisy planes,
+# held-out concentric spheres and curved sheets): edges joining the sheets, components per sheet,
+# a parameter sweep, the build time at 1e6 points and projections of the surface built on either graph.
+add_executable(benchmark_ellipsoidal_sheets benchmark_ellipsoidal_sheets.cpp)
+target_link_libraries(benchmark_ellipsoidal_sheets PRIVATE Proximity_graphs)

@@ -50,6 +50,10 @@ struct Graph_output
   double prune_threshold = std::numeric_limits<double>::infinity();
   // The radius of influence of every point (r-SIG), nullptr for the other graphs.
   const std::vector<double>* radius = nullptr;
+  // The ellipsoid of influence of every point (esig): `dimension` semi-axes, ascending, and as
+  // many unit directions of `dimension` numbers; nullptr for the other graphs.
+  const std::vector<double>* semi_axes = nullptr;
+  const std::vector<double>* axes = nullptr;
   // The k-nearest-neighbour graph says whether its edges are ordered pairs (i, j-th neighbour of
   // i); the other graphs are undirected and do not mention it.
   bool mentions_direction = false;
@@ -219,6 +223,33 @@ inline void write_json(Writer& w, const Graph_output& g, Progress* progress)
     }
     w << (radius.empty() ? "]" : "\n  ]");
   }
+  if(g.semi_axes != nullptr) {
+    // per point: [a_1, ..., a_d] ascending, and the d unit directions [[...], ...] in that order
+    const std::size_t d = std::size_t(g.dimension);
+    const auto list = [&](const double* v) {
+      w << '[';
+      for(std::size_t k = 0; k < d; ++k) {
+        w << std::string_view(k == 0 ? "" : ", ");
+        write_json_number(w, v[k]);
+      }
+      w << ']';
+    };
+    w << ",\n  \"semi_axes\": [";
+    for(std::size_t i = 0; i < g.number_of_points; ++i) {
+      w << (i == 0 ? "\n    " : ",\n    ");
+      list(g.semi_axes->data() + i * d);
+    }
+    w << (g.number_of_points == 0 ? "]" : "\n  ]") << ",\n  \"axes\": [";
+    for(std::size_t i = 0; i < g.number_of_points; ++i) {
+      w << (i == 0 ? "\n    [" : ",\n    [");
+      for(std::size_t j = 0; j < d; ++j) {
+        w << std::string_view(j == 0 ? "" : ", ");
+        list(g.axes->data() + (i * d + j) * d);
+      }
+      w << ']';
+    }
+    w << (g.number_of_points == 0 ? "]" : "\n  ]");
+  }
   w << "\n}\n";
 }
 
@@ -238,6 +269,14 @@ inline void write_ply(Writer& w, const Graph_output& g, Progress* progress)
     << "property double x\nproperty double y\nproperty double z\n";
   if(g.radius != nullptr)
     w << "property double radius\n";
+  if(g.semi_axes != nullptr) {
+    w << "comment semi_axis_j: the ellipsoid's semi-axes, ascending; axis_j_k: component k of the direction of semi-axis j\n";
+    for(std::size_t j = 0; j < d; ++j)
+      w << "property double semi_axis_" << j << '\n';
+    for(std::size_t j = 0; j < d; ++j)
+      for(std::size_t k = 0; k < d; ++k)
+        w << "property double axis_" << j << '_' << k << '\n';
+  }
   w << "element edge " << edges.size() << "\n"
     << "property int vertex1\nproperty int vertex2\n";
   if(g.is_virtual != nullptr)
@@ -251,6 +290,12 @@ inline void write_ply(Writer& w, const Graph_output& g, Progress* progress)
       w << '0';
     if(g.radius != nullptr)
       w << ' ' << (*g.radius)[i];
+    if(g.semi_axes != nullptr) {
+      for(std::size_t j = 0; j < d; ++j)
+        w << ' ' << (*g.semi_axes)[i * d + j];
+      for(std::size_t j = 0; j < d * d; ++j)
+        w << ' ' << (*g.axes)[i * d * d + j];
+    }
     w << '\n';
   }
   for(std::size_t i = 0; i < edges.size(); ++i) {
@@ -359,6 +404,35 @@ inline void write_svg(Writer& w, const Graph_output& g, Progress* progress)
       w << "\"/>\n";
     }
   };
+  if(g.semi_axes != nullptr) {
+    // The ellipses of influence, under the edges: the longest semi-axis along the rotated x axis
+    // (the picture's y axis points down, so angles turn the other way).
+    w << "<g class=\"ellipses\" fill=\"#e8c07d\" fill-opacity=\"0.12\" stroke=\"#b9770e\" stroke-opacity=\"0.5\" stroke-width=\"";
+    w.fixed(0.5 * stroke, 2);
+    w << "\">\n";
+    const double unit = 0.5 / half_extent * target; // pixels per input unit
+    for(std::size_t i = 0; i < n; ++i) {
+      const double* a = g.semi_axes->data() + 2 * i;
+      const double* e = g.axes->data() + 4 * i + 2; // the direction of the longer semi-axis
+      const double angle = -std::atan2(e[1], e[0]) * 57.29577951308232;
+      w << "<ellipse cx=\"";
+      w.fixed(X(c[2 * i]), 2);
+      w << "\" cy=\"";
+      w.fixed(Y(c[2 * i + 1]), 2);
+      w << "\" rx=\"";
+      w.fixed(std::min(a[1] * unit, 1e6), 2);
+      w << "\" ry=\"";
+      w.fixed(std::min(a[0] * unit, 1e6), 2);
+      w << "\" transform=\"rotate(";
+      w.fixed(angle, 2);
+      w << ' ';
+      w.fixed(X(c[2 * i]), 2);
+      w << ' ';
+      w.fixed(Y(c[2 * i + 1]), 2);
+      w << ")\"/>\n";
+    }
+    w << "</g>\n";
+  }
   w << "<g stroke=\"#2b5d9e\" stroke-width=\"";
   w.fixed(stroke, 2);
   w << "\" stroke-linecap=\"round\" stroke-opacity=\"0.85\"";

@@ -44,6 +44,7 @@ set(PROXIMITY_GRAPH_CLI_TEST_CASES
   bad_beta
   sig_line
   rsig_line
+  esig
   sig_prune
   sig_prune_formats
   sig_duplicates

@@ -467,6 +467,56 @@ case_rsig_line() {
   [ "$(wc -l <out)" -eq 10 ] || fail "r = 4 on five points: the complete graph"
 }
 
+# Two rows of 30 points, spaced 1 along x and 2.5 apart, jittered by a fixed pattern.
+make_two_rows() {
+  awk 'BEGIN { for(i = 0; i < 60; i++) printf "%.6f %.6f\n", int(i / 2) + ((i * 7) % 5 - 2) * 0.02, (i % 2) * 2.5 + ((i * 13) % 7 - 3) * 0.02 }' >rows.txt
+}
+
+case_esig() {
+  make_two_rows
+  # Axis ratio 1: every ellipsoid is the sphere of influence, the graph the r-SIG's, edge for edge.
+  run rsig --r 3 rows.txt;                       expect_rc 0 && cp out rsig3.txt
+  run esig --axis-ratio 1 rows.txt;              expect_rc 0 && cmp -s out rsig3.txt || fail "esig --axis-ratio 1 differs from rsig --r 3"
+  run esig --r 3 --axis-ratio 1 --k-pca 2 rows.txt; expect_rc 0 && cmp -s out rsig3.txt || fail "esig --r 3 --axis-ratio 1 differs"
+  # Oriented by their own row (4 PCA neighbours), the flat ellipsoids join the rows by far fewer
+  # edges than the spheres of the r-SIG (16 against 187).
+  run esig --k-pca 4 rows.txt
+  expect_rc 0 || return
+  local cross_e cross_s
+  cross_e=$(awk '($1 % 2) != ($2 % 2)' out | wc -l)
+  cross_s=$(awk '($1 % 2) != ($2 % 2)' rsig3.txt | wc -l)
+  [ "$((10 * cross_e))" -lt "$cross_s" ] || fail "esig joins the rows by $cross_e edges, rsig --r 3 by $cross_s"
+  run esig rows.txt
+  expect_rc 0 || return
+  # Strict never adds an edge; pruning marks some virtual.
+  cp out esig.txt
+  run esig --strict rows.txt
+  expect_rc 0 && [ -z "$(comm -23 <(sort out) <(sort esig.txt))" ] || fail "esig --strict has an edge esig has not"
+  run esig --prune 0 --virtual rows.txt
+  expect_rc 0 && grep -q ' virtual$' out || fail "esig --prune 0 --virtual lists no virtual edge"
+  # json: the parameters and, per point, two semi-axes (ascending) and two unit directions.
+  run esig --format json rows.txt
+  expect_rc 0 || return
+  grep -q '"parameters": {"r": 3, "prune": null, "k_pca": 8, "axis_ratio": 0.25, "strict": false' out ||
+    fail "esig json parameters"
+  [ "$(sed -n '/"semi_axes": \[/,/^  \]/p' out | grep -c '^    \[')" -eq 60 ] || fail "esig json: 60 semi-axis pairs"
+  awk '/"semi_axes": \[/ { on = 1; next } on && /^  \]/ { on = 0 } on { gsub(/[][,]/, " "); if(!($1 > 0 && $1 <= $2)) bad = 1 } END { exit bad }' out ||
+    fail "esig json: semi-axes not positive and ascending"
+  # ply: the vertex properties of the ellipses; svg: one ellipse per point.
+  run esig --format ply rows.txt
+  expect_rc 0 && grep -q '^property double semi_axis_1$' out && grep -q '^property double axis_1_1$' out ||
+    fail "esig ply properties"
+  run esig --format svg rows.txt
+  expect_rc 0 && [ "$(grep -c '<ellipse ' out)" -eq 60 ] || fail "esig svg: 60 ellipses"
+  # Errors: the options' values, and too few points for the PCA neighbours.
+  check_error "proximity_graph: " "--axis-ratio must be in (0, 1]" esig --axis-ratio 0 rows.txt
+  check_error "proximity_graph: " "--axis-ratio must be in (0, 1]" esig --axis-ratio 1.5 rows.txt
+  check_error "proximity_graph: " "not a number"                   esig --axis-ratio abc rows.txt
+  check_error "proximity_graph: " "--k-pca"                        esig --k-pca 0 rows.txt
+  check_error "proximity_graph: rows.txt: " "needs at least 61 distinct points" esig --k-pca 60 rows.txt
+  check_error "proximity_graph: option '--k-pca' does not apply to the rsig graph" "esig" rsig --k-pca 4 rows.txt
+}
+
 case_sig_prune() {
   make_line5
   # The SIG edge lengths 1 3 2 3 4, sorted 1 2 3 3 4: Q1 = 2, Q3 = 3, IQR = 1.
@@ -824,7 +874,7 @@ case_bad_k() {
 case_bad_graph_options() {
   make_line5
   # Options of one graph are errors with the others, and the message names those that take them.
-  check_error "proximity_graph: option '--strict' does not apply to the gabriel graph" "sig, rsig, udg" \
+  check_error "proximity_graph: option '--strict' does not apply to the gabriel graph" "sig, rsig, esig, udg" \
               gabriel --strict line5.txt
   check_error "proximity_graph: option '--strict' does not apply to the knn graph" "" knn --k 1 --strict line5.txt
   check_error "proximity_graph: option '--k' does not apply to the udg graph" "knn" udg --radius 1 --k 2 line5.txt
@@ -1008,8 +1058,8 @@ case_failed_run_leaves_no_file() {
 case_help() {
   run --help
   expect_rc 0 && expect_empty_stderr || return
-  for word in delaunay delaunay-triangulation gabriel rng beta mst sig rsig udg knn \
-              --beta --closed --r --prune --virtual --radius --strict --k --symmetric --mutual \
+  for word in delaunay delaunay-triangulation gabriel rng beta mst sig rsig esig udg knn \
+              --beta --closed --r --k-pca --axis-ratio --prune --virtual --radius --strict --k --symmetric --mutual \
               --exact-input --duplicates --format -o --quiet --help \
               edges ply svg json INPUT; do
     grep -qF -- "$word" out || fail "--help does not mention $word"
@@ -1034,7 +1084,7 @@ case_help() {
   expect_rc 0 && ! grep -qF -- --facet-size out || fail "evaluate --help shows the options of mesh"
   # Every option a help names is one the command takes.
   local command option
-  for command in delaunay delaunay-triangulation gabriel rng beta mst sig rsig udg knn ncn \
+  for command in delaunay delaunay-triangulation gabriel rng beta mst sig rsig esig udg knn ncn \
                  edit clean classify evaluate project intersect mesh; do
     run "$command" --help
     for option in $(sed -n 's/^  \(-[a-z], \)\{0,1\}\(--[a-z-]*\).*/\2/p' out); do

@@ -34,7 +34,8 @@ endforeach()
 # 6, and classification, editing and cleaning in 2D, 3D and 5D (CGAL's dD kernels, which the
 # library target brings Eigen for). One executable each, one CTest test per dimension.
 foreach(spec "test_influence_graphs;influence;2 3 5" "test_properties_dd;dd;4 5 6 8 16"
-             "test_classification;classification;2 3 5")
+             "test_classification;classification;2 3 5"
+             "test_ellipsoidal_influence;ellipsoidal;2 3 5")
   list(GET spec 0 name)
   list(GET spec 1 label)
   list(GET spec 2 dims)

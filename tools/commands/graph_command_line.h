@@ -42,6 +42,8 @@ struct Graph_command_line
   bool prune = false;                     // --prune F given
   double prune_factor = 0.0;
   bool show_virtual = false;              // --virtual
+  std::size_t pca_neighbors = 8;          // --k-pca (esig)
+  double axis_ratio = 0.25;               // --axis-ratio (esig)
   bool strict = false;
   std::size_t k = 0;
   bool symmetric = false;
@@ -85,7 +87,7 @@ inline const PG::Graph_kind_info& find_graph_or_throw(const std::string& name)
 inline Graph_command_line parse_graph_command_line(int argc, char** argv)
 {
   Graph_command_line o;
-  std::string r_text, k_text, prune_text;
+  std::string r_text, k_text, prune_text, k_pca_text, axis_ratio_text;
   bool have_format = false;
   const std::vector<std::string> positional = parse_options(
     argc, argv, 1, graph_command_options(), Option_syntax::attached, std::string(),
@@ -97,6 +99,8 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv)
       else if(name == "--prune") prune_text = value;
       else if(name == "--radius") o.radius_text = value;
       else if(name == "--k") k_text = value;
+      else if(name == "--k-pca") k_pca_text = value;
+      else if(name == "--axis-ratio") axis_ratio_text = value;
       else if(name == "--closed") o.closed = true;
       else if(name == "--virtual") o.show_virtual = true;
       else if(name == "--strict") o.strict = true;
@@ -151,7 +155,20 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv)
       throw Cli_error("the " + o.graph_name + " graph is the r-sphere-of-influence graph with r = 1, got --r " + r_text +
                       "; use '" + g.alias + " --r " + r_text + "'");
   }
+  // The ellipsoidal graph's default r is the surface's, 3: its ellipsoids need a few neighbours.
+  else if(g.kind == PG::Graph_kind::ellipsoidal_sphere_of_influence) o.r = 3;
   if(o.has("--k")) o.k = parse_count("--k", k_text);
+  if(o.has("--k-pca")) o.pca_neighbors = parse_count("--k-pca", k_pca_text);
+  if(o.has("--axis-ratio")) {
+    double a;
+    const Parse_status st = parse_double(axis_ratio_text, a);
+    if(st != Parse_status::ok)
+      throw Cli_error("--axis-ratio " + internal::quoted_token(axis_ratio_text) + " " + parse_status_message(st) +
+                      " (it must be a number in (0, 1])");
+    if(!(a > 0.0 && a <= 1.0))
+      throw Cli_error("--axis-ratio must be in (0, 1], got " + internal::quoted_token(axis_ratio_text));
+    o.axis_ratio = a;
+  }
   if(o.has("--prune")) {
     double f;
     const Parse_status st = parse_double(prune_text, f);

@@ -65,12 +65,21 @@ struct Built_graph
   std::vector<double> radius;
   double prune_threshold = std::numeric_limits<double>::infinity();
   bool directed = false;        // neighbour lists without --symmetric or --mutual
+  bool has_ellipsoids = false;  // the ellipsoidal graph: semi_axes, axes
+  std::vector<double> semi_axes, axes;
 
   explicit Built_graph(PG::Edge_list&& g) : edges(std::move(g.edges)), duplicate_groups(std::move(g.duplicate_groups)) {}
   explicit Built_graph(PG::Influence_graph&& g)
     : edges(std::move(g.edges)), duplicate_groups(std::move(g.duplicate_groups)), has_influence(true),
       is_virtual(std::move(g.is_virtual)), radius(std::move(g.radius)), prune_threshold(g.prune_threshold)
   {}
+  explicit Built_graph(PG::Ellipsoidal_influence_graph&& g)
+    : Built_graph(static_cast<PG::Influence_graph&&>(g))
+  {
+    has_ellipsoids = true;
+    semi_axes = std::move(g.semi_axes);
+    axes = std::move(g.axes);
+  }
   explicit Built_graph(PG::Nearest_neighbor_lists&& lists)
     : edges(PG::directed_neighbor_edges(lists)), duplicate_groups(std::move(lists.duplicate_groups)), directed(true)
   {}
@@ -86,6 +95,8 @@ Built_graph build_graph(const std::vector<Point>& points, const FT& beta, const 
   a.r = o.r;
   if(o.prune) a.prune_factor = o.prune_factor;
   a.strict = o.strict;
+  a.pca_neighbors = o.pca_neighbors;
+  a.minimum_axis_ratio = o.axis_ratio;
   a.radius = radius;
   a.k = o.k;
   if(o.mutual) a.symmetry = PG::Knn_graph_kind::mutual;
@@ -163,6 +174,10 @@ std::vector<std::pair<std::string, std::string>> json_parameters(const Graph_com
     p.emplace_back("r", std::to_string(o.r));
     p.emplace_back("prune", o.prune ? json_number(o.prune_factor) : std::string("null"));
   }
+  if(o.takes(PG::graph_parameter_ellipsoid)) {
+    p.emplace_back("k_pca", std::to_string(o.pca_neighbors));
+    p.emplace_back("axis_ratio", json_number(o.axis_ratio));
+  }
   if(o.takes(PG::graph_parameter_radius)) {
     p.emplace_back("radius", json_number(radius.approximation));
     if(o.exact_input) p.emplace_back("radius_exact", json_string(radius.exact_text));
@@ -235,6 +250,10 @@ int run_graph(const Graph_command_line& o, Raw_points<Number>& raw, const Real_p
     out.show_virtual = o.show_virtual;
     out.prune_threshold = result.prune_threshold;
     out.radius = &result.radius;
+  }
+  if(result.has_ellipsoids) {
+    out.semi_axes = &result.semi_axes;
+    out.axes = &result.axes;
   }
   if(o.graph->result == PG::Graph_result::nearest_neighbor_lists) {
     out.mentions_direction = true;

@@ -58,7 +58,8 @@ const char* const graph_status_help =
 inline std::string graph_format_help(const PG::Graph_kind_info& g)
 {
   const bool lists = g.result == PG::Graph_result::nearest_neighbor_lists;
-  const bool influence = g.result == PG::Graph_result::influence_graph;
+  const bool ellipsoids = g.result == PG::Graph_result::ellipsoidal_influence_graph;
+  const bool influence = g.result == PG::Graph_result::influence_graph || ellipsoids;
   std::string h = "Output formats (--format, or the extension of the -o file):\n";
   append_help_entry(h, "edges",
                     std::string("one edge 'i j' per line, 0-based input indices,\ni < j, sorted ascending (the default)") +
@@ -71,13 +72,16 @@ inline std::string graph_format_help(const PG::Graph_kind_info& g)
                       (lists ? ", whether directed" : "") +
                       (influence ? ";\nthe positions of the virtual edges in \"edges\", the\n"
                                    "pruning threshold and the radius of every point"
-                                 : ""));
+                                 : "") +
+                      (ellipsoids ? ";\nthe semi-axes of every point's ellipsoid, ascending,\nand their unit directions" : ""));
   append_help_entry(h, "ply",
                     std::string("ASCII PLY with vertex and edge elements (2D and 3D\ninput; z = 0 for 2D)") +
-                      (influence ? ";\na vertex property radius, an edge property virtual" : ""));
+                      (influence ? ";\na vertex property radius, an edge property virtual" : "") +
+                      (ellipsoids ? ";\nvertex properties semi_axis_j and axis_j_k (component\nk of the direction of semi-axis j)" : ""));
   append_help_entry(h, "svg",
                     std::string("drawing of the points and edges (2D only)") +
-                      (influence ? ";\nvirtual edges dashed" : "") + (lists ? ";\ndirected edges as arrows" : ""));
+                      (influence ? ";\nvirtual edges dashed" : "") + (ellipsoids ? ";\nthe ellipses of influence" : "") +
+                      (lists ? ";\ndirected edges as arrows" : ""));
   return h;
 }
 

@@ -37,9 +37,15 @@ inline const std::vector<Option>& graph_command_options()
      "(default: open neighbourhoods)",
      PG::graph_parameter_neighborhood},
     {"--r", nullptr, "K",
-     "the rank of the neighbour that defines the radii of\ninfluence, an integer >= 1 (default 1; sig\n"
-     "accepts only 1); needs more than K distinct points",
+     "the rank of the neighbour that defines the radii of\ninfluence, an integer >= 1 (default 1, esig: 3;\n"
+     "sig accepts only 1); needs more than K distinct points",
      PG::graph_parameter_r},
+    {"--k-pca", nullptr, "K",
+     "the number of nearest other points whose spread\norients each ellipsoid, an integer >= 1 (default\n8); needs more than K distinct points",
+     PG::graph_parameter_ellipsoid},
+    {"--axis-ratio", nullptr, "A",
+     "the smallest ratio of an ellipsoid's semi-axis to\nits longest, a number in (0, 1] (default 0.25; 1\ngives the spheres of the r-SIG)",
+     PG::graph_parameter_ellipsoid},
     {"--prune", nullptr, "F",
      "mark the edges at least Q3 + F*IQR long as virtual\n(Q3 and IQR: upper quartile and interquartile\n"
      "range of all edge lengths; F a number >= 0, 1 is\nusual, 1.5 the classical outlier rule); the edges\n"

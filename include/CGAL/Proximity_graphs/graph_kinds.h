@@ -30,6 +30,7 @@ enum class Graph_kind
   beta_skeleton,              ///< the lune-based β-skeleton, β ≥ 1
   minimum_spanning_tree,      ///< the Euclidean minimum spanning tree
   sphere_of_influence,        ///< the r-sphere-of-influence graph (r = 1: the sphere-of-influence graph)
+  ellipsoidal_sphere_of_influence, ///< the ellipsoidal r-sphere-of-influence graph (ellipsoids from a local PCA)
   unit_disk,                  ///< the unit disk graph of a radius
   k_nearest_neighbors,        ///< the k nearest other sites of each point (directed lists)
   nearest_centroid_neighbors  ///< the k nearest centroid neighbours of each point (directed lists)
@@ -49,7 +50,9 @@ enum Graph_parameter : unsigned
   graph_parameter_strict = 1u << 4,       ///< strict instead of closed radius test (`Graph_arguments::strict`)
   graph_parameter_radius = 1u << 5,       ///< the radius of the unit disk graph (`Graph_arguments::radius`)
   graph_parameter_k = 1u << 6,            ///< k of the neighbour lists (`Graph_arguments::k`)
-  graph_parameter_symmetry = 1u << 7      ///< the lists as an undirected graph (`Graph_arguments::symmetry`)
+  graph_parameter_symmetry = 1u << 7,     ///< the lists as an undirected graph (`Graph_arguments::symmetry`)
+  graph_parameter_ellipsoid = 1u << 8     ///< the PCA neighbours and the axis ratio of the ellipsoids
+                                          ///< (`Graph_arguments::pca_neighbors`, `Graph_arguments::minimum_axis_ratio`)
 };
 
 /*!
@@ -60,6 +63,7 @@ enum class Graph_result
 {
   edge_list,             ///< an `Edge_list`
   influence_graph,       ///< an `Influence_graph` (radii, virtual edges)
+  ellipsoidal_influence_graph, ///< an `Ellipsoidal_influence_graph` (radii, virtual edges, ellipsoids)
   nearest_neighbor_lists ///< a `Nearest_neighbor_lists` (directed, ordered lists)
 };
 
@@ -157,6 +161,14 @@ inline const std::vector<Graph_kind_info>& graph_kinds()
      "prune factor F the edges at least Q3 + F*IQR long (quartiles of all\n"
      "edge lengths) become virtual edges.",
      2, any, influence, 0, Graph_result::influence_graph, false, true},
+    {Graph_kind::ellipsoidal_sphere_of_influence, "esig", nullptr, "ellipsoidal r-sphere-of-influence graph",
+     "the r-SIG with each sphere of influence replaced by an ellipsoid of\n"
+     "the same volume, oriented by the covariance of the point and its\n"
+     "k-pca nearest others: semi-axes proportional to the square roots of\n"
+     "the eigenvalues, none below the axis ratio times the longest. pq is an\n"
+     "edge iff d(p,q) <= rho_p + rho_q (strict: <), rho the radii of the two\n"
+     "ellipsoids in the direction of pq. The program's default r is 3.",
+     2, any, influence | graph_parameter_ellipsoid, 0, Graph_result::ellipsoidal_influence_graph, false, false},
     {Graph_kind::unit_disk, "udg", nullptr, "unit disk graph",
      "pq is an edge iff d(p,q) <= R (strict: <) for the radius R.",
      2, any, graph_parameter_radius | graph_parameter_strict, graph_parameter_radius, Graph_result::edge_list, false,

@@ -9,12 +9,14 @@
 #define CGAL_PROXIMITY_GRAPHS_MAKE_GRAPH_H
 
 #include <CGAL/Proximity_graphs/Edge_list.h>
+#include <CGAL/Proximity_graphs/Ellipsoidal_influence_graph.h>
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 #include <CGAL/Proximity_graphs/Neighborhood.h>
 #include <CGAL/Proximity_graphs/beta_skeleton.h>
 #include <CGAL/Proximity_graphs/delaunay_graph.h>
 #include <CGAL/Proximity_graphs/delaunay_triangulation_edges.h>
+#include <CGAL/Proximity_graphs/ellipsoidal_sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/euclidean_minimum_spanning_tree.h>
 #include <CGAL/Proximity_graphs/gabriel_graph.h>
 #include <CGAL/Proximity_graphs/graph_kinds.h>
@@ -49,11 +51,15 @@ struct Graph_arguments
   /// β of the β-skeleton, at least 1; left at 1 it gives the Gabriel graph (the command-line
   /// program requires it, as `Graph_kind_info::required` says)
   FT beta = FT(1);
-  /// r of the r-sphere-of-influence graph, at least 1
+  /// r of the (ellipsoidal) r-sphere-of-influence graph, at least 1
   std::size_t r = 1;
-  /// the prune factor of the r-sphere-of-influence graph; none: no edge is virtual
+  /// the prune factor of the (ellipsoidal) r-sphere-of-influence graph; none: no edge is virtual
   std::optional<double> prune_factor;
-  /// strict radius tests (`<` instead of `<=`) in the r-sphere-of-influence and unit disk graphs
+  /// the PCA neighbours of the ellipsoidal graph (`parameters::pca_neighbors()`)
+  std::size_t pca_neighbors = 8;
+  /// the smallest axis ratio of the ellipsoidal graph (`parameters::minimum_axis_ratio()`)
+  double minimum_axis_ratio = 0.25;
+  /// strict radius tests (`<` instead of `<=`) in the (ellipsoidal) r-sphere-of-influence and unit disk graphs
   bool strict = false;
   /// the radius of the unit disk graph, greater than 0 (the default 0 is refused)
   FT radius = FT(0);
@@ -66,10 +72,11 @@ struct Graph_arguments
 /*!
 \ingroup PkgProximityGraphsRef
 A graph of any kind, as `make_graph()` returns it: an `Edge_list`, an `Influence_graph` (for
-`Graph_kind::sphere_of_influence`) or `Nearest_neighbor_lists` (for the neighbour lists without
-`Graph_arguments::symmetry`).
+`Graph_kind::sphere_of_influence`), an `Ellipsoidal_influence_graph` (for
+`Graph_kind::ellipsoidal_sphere_of_influence`) or `Nearest_neighbor_lists` (for the neighbour lists
+without `Graph_arguments::symmetry`).
 */
-typedef std::variant<Edge_list, Influence_graph, Nearest_neighbor_lists> Any_graph;
+typedef std::variant<Edge_list, Influence_graph, Nearest_neighbor_lists, Ellipsoidal_influence_graph> Any_graph;
 
 /*!
 \ingroup PkgProximityGraphsRef
@@ -77,7 +84,8 @@ typedef std::variant<Edge_list, Influence_graph, Nearest_neighbor_lists> Any_gra
 builds the graph of kind `kind` on `points` with the values of `arguments` that apply to it (see
 `graph_kinds()`); the named parameters are those of the graph's own function (`point_map`,
 `geom_traits`, `duplicates`, `spatial_index`, ...). A graph setting given both in `arguments` and as an
-explicit named parameter (`neighborhood`, `strict`, `prune_factor`) is taken from the named parameter.
+explicit named parameter (`neighborhood`, `strict`, `prune_factor`, `pca_neighbors`,
+`minimum_axis_ratio`) is taken from the named parameter.
 
 \tparam ConcurrencyTag passed to the graph construction
 \throws Invalid_input as the graph's own function
@@ -104,6 +112,17 @@ Any_graph make_graph(Graph_kind kind, const PointRange& points, const Graph_argu
        !arguments.prune_factor)
       return make_r_sphere_of_influence_graph<ConcurrencyTag>(points, arguments.r, with);
     return make_r_sphere_of_influence_graph<ConcurrencyTag>(points, arguments.r, with.prune_factor(*arguments.prune_factor));
+  }
+  case Graph_kind::ellipsoidal_sphere_of_influence: {
+    const auto ellipsoid = with.pca_neighbors(parameters::choose_parameter(
+                               parameters::get_parameter(np, internal_np::pca_neighbors), arguments.pca_neighbors))
+                             .minimum_axis_ratio(parameters::choose_parameter(
+                               parameters::get_parameter(np, internal_np::minimum_axis_ratio), arguments.minimum_axis_ratio));
+    if(!parameters::is_default_parameter<NamedParameters, internal_np::prune_factor_t>::value ||
+       !arguments.prune_factor)
+      return make_ellipsoidal_sphere_of_influence_graph<ConcurrencyTag>(points, arguments.r, ellipsoid);
+    return make_ellipsoidal_sphere_of_influence_graph<ConcurrencyTag>(points, arguments.r,
+                                                                      ellipsoid.prune_factor(*arguments.prune_factor));
   }
   case Graph_kind::unit_disk: return make_unit_disk_graph<ConcurrencyTag>(points, arguments.radius, with);
   case Graph_kind::k_nearest_neighbors:

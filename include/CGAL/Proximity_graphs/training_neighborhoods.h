@@ -60,6 +60,9 @@ std::vector<std::vector<std::size_t>> training_neighbors(const PointRange& range
   } else if(const auto* s = std::get_if<Influence_graph>(&graph)) {
     undirected(s->edges);
     groups = s->duplicate_groups;
+  } else if(const auto* e = std::get_if<Ellipsoidal_influence_graph>(&graph)) {
+    undirected(e->edges);
+    groups = e->duplicate_groups;
   } else {
     const Nearest_neighbor_lists& lists = std::get<Nearest_neighbor_lists>(graph);
     edges = directed_neighbor_edges(lists);
