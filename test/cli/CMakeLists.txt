@@ -72,6 +72,7 @@ set(PROXIMITY_GRAPH_CLI_TEST_CASES
   training_sets_bundled
   bad_training_sets
   surface_evaluate_project
+  surface_graph
   surface_intersect
   surface_mesh
   bad_surface_input)

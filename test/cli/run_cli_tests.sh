@@ -1297,6 +1297,26 @@ case_surface_evaluate_project() {
   expect_out 'nan nan nan\n'
 }
 
+case_surface_graph() {
+  make_sphere_cloud
+  printf '0 0 0.9\n0 0 1.1\n0.5 0.5 0\n' >queries.xyz
+  # The ellipsoidal graph: the projections stay on the sphere, and f changes (its longer edges
+  # widen r(x) and the bandwidth), so the option is taken.
+  run project --graph esig sphere.xyz queries.xyz
+  expect_rc 0 || return
+  awk '{ d = sqrt($1 * $1 + $2 * $2 + $3 * $3); if(d < 0.99 || d > 1.01) exit 1 }' out || fail "esig projection is not on the sphere" || return
+  run evaluate --graph rsig sphere.xyz queries.xyz
+  expect_rc 0 && cp out rsig_values.txt || return
+  run evaluate sphere.xyz queries.xyz
+  expect_rc 0 && cmp -s out rsig_values.txt || fail "--graph rsig is not the default" || return
+  run evaluate --graph esig sphere.xyz queries.xyz
+  expect_rc 0 && ! cmp -s out rsig_values.txt || fail "--graph esig gives the values of the r-SIG" || return
+  check_error "proximity_graph: " "--graph must be rsig or esig" evaluate --graph gabriel sphere.xyz queries.xyz
+  head -n 6 sphere.xyz >six.xyz
+  run evaluate --graph esig six.xyz queries.xyz
+  expect_error "proximity_graph:" "distinct points"
+}
+
 case_surface_intersect() {
   make_sphere_cloud 1
   # Towards the centre from outside, outwards from the centre, and beside the sphere.

@@ -82,7 +82,9 @@ const std::vector<Option>& options_of(Command c)
     {"--distance", nullptr, "euclidean|geodesic",
      "how the weights measure distance (geodesic: from the\nquery's foot, separated along the graph; the default)"},
     {"--kernel", nullptr, "gaussian|cubic|tricube|wendland", "the weight function (gaussian)"},
-    {"--r", nullptr, "K", "r of the r-sphere-of-influence graph (3)"},
+    {"--graph", nullptr, "rsig|esig",
+     "the graph on the cloud: the r-sphere-of-influence\ngraph (the default) or its ellipsoidal variant,\nwhich joins close sheets less"},
+    {"--r", nullptr, "K", "r of the (ellipsoidal) r-sphere-of-influence graph (3)"},
     {"--eta", nullptr, "E", "scale of the automatic bandwidth (3)"},
     {"--bandwidth", nullptr, "H", "a fixed bandwidth instead of the automatic one"},
     {"--no-boundary", nullptr, nullptr, "no boundary detection (closed clouds)"},
@@ -124,6 +126,10 @@ Surface_command_options parse_arguments(int argc, char** argv)
       if(v == "euclidean") o.surface.distance = PG::Surface_distance::euclidean;
       else if(v == "geodesic") o.surface.distance = PG::Surface_distance::geodesic;
       else throw Cli_error("--distance must be euclidean or geodesic, got " + internal::quoted_token(v));
+    } else if(a == "--graph") {
+      if(v == "rsig") o.surface.graph = PG::Surface_graph::r_sphere_of_influence;
+      else if(v == "esig") o.surface.graph = PG::Surface_graph::ellipsoidal_sphere_of_influence;
+      else throw Cli_error("--graph must be rsig or esig, got " + internal::quoted_token(v));
     } else if(a == "--kernel") {
       if(v == "gaussian") o.surface.kernel = PG::Surface_kernel::gaussian;
       else if(v == "cubic") o.surface.kernel = PG::Surface_kernel::cubic;

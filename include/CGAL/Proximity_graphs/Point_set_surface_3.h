@@ -9,6 +9,7 @@
 #define CGAL_PROXIMITY_GRAPHS_POINT_SET_SURFACE_3_H
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
+#include <CGAL/Proximity_graphs/ellipsoidal_sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/internal/input/Point_range.h>
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/surface/Cloud_graph.h>
@@ -41,6 +42,17 @@
 
 namespace CGAL {
 namespace Proximity_graphs {
+
+/*!
+\ingroup PkgProximityGraphsRef
+The graph a `Point_set_surface_3` builds on its cloud (manual, section "What the Graph Does").
+*/
+enum class Surface_graph
+{
+  r_sphere_of_influence,          ///< the r-sphere-of-influence graph (`make_r_sphere_of_influence_graph()`)
+  ellipsoidal_sphere_of_influence ///< the ellipsoidal one (`make_ellipsoidal_sphere_of_influence_graph()`, default
+                                  ///< PCA neighbours and axis ratio), whose flat ellipsoids join close sheets less
+};
 
 /*!
 \ingroup PkgProximityGraphsRef
@@ -96,6 +108,9 @@ struct Point_set_surface_options
   /// r of the r-sphere-of-influence graph; 1 makes the sampling density noisy on noisy scans
   /// (the nearest neighbour of a point can be very close), 3 is a robust default
   std::size_t r = 3;
+  /// the graph built on the cloud (a graph given to the constructor replaces it); with the ellipsoidal
+  /// one the edges, and so \f$ r(x) \f$ and the automatic bandwidth, reach further along a flat cloud
+  Surface_graph graph = Surface_graph::r_sphere_of_influence;
   /// the scale of the automatic bandwidth, \f$ \eta \f$: a cloud point at distance \f$ \eta\, r(x) \f$ gets
   /// the weight \f$ \theta_\varepsilon \f$. With 1 the weights reach little further than the nearest
   /// neighbours, too few for a stable plane on noisy or uneven samples (the fit follows the noise and
@@ -637,7 +652,10 @@ private:
       std::vector<Point_3> cloud;
       cloud.reserve(n);
       for(std::size_t i = 0; i < n; ++i) cloud.emplace_back(sorted[3 * i], sorted[3 * i + 1], sorted[3 * i + 2]);
-      graph = make_r_sphere_of_influence_graph(cloud, options_.r);
+      if(options_.graph == Surface_graph::ellipsoidal_sphere_of_influence)
+        graph = static_cast<Influence_graph&&>(make_ellipsoidal_sphere_of_influence_graph(cloud, options_.r));
+      else
+        graph = make_r_sphere_of_influence_graph(cloud, options_.r);
     } else {
       graph = internal::relabeled(*given, rank_);
     }
