@@ -20,12 +20,14 @@
 //   sweep_best set=main gap=2 r=3 best_k=... best_rho=... best_cross_vs_rsig=... default_cross_vs_rsig=...
 //     default_rank=i/m connected=m/12
 //   build points=1000000 gap=2 r=3 round=1 order=... rsig_cpu_s=... esig_cpu_s=... esig_sphere_cpu_s=...
-//     rsig_s=... esig_s=... esig_sphere_s=... build_ratio=... sphere_ratio=... sphere_same_edges=yes|no
-//   build_median points=1000000 gap=2 r=3 rounds=5 rsig_cpu_s=... esig_cpu_s=... esig_sphere_cpu_s=...
-//     rsig_s=... esig_s=... build_ratio=... sphere_ratio=... met=yes|no
+//     esig_sphere_kr_cpu_s=... rsig_s=... esig_s=... esig_sphere_s=... esig_sphere_kr_s=... rsig_edges=...
+//     esig_edges=... build_ratio=... sphere_ratio=... sphere_kr_ratio=... sphere_same_edges=yes|no
+//   build_median points=1000000 gap=2 r=3 rounds=5 (the same times) build_ratio=... sphere_ratio=...
+//     sphere_kr_ratio=... met=yes|no
 //   surface points=20000 gap=2 graph=rsig|esig distance=euclidean|geodesic r=3 edges=... queries=between|near
 //     count=... converged=... on_sheet=... own_sheet=... other_sheet=... between_sheets=...
 //     outside_domain=... no_support=... outside_boundary=... no_convergence=... rms_height=...
+//     mean_sampling_radius=... mean_bandwidth=... build_s=... us_per_projection=...
 //
 // Sets (the density is 1 point per unit area everywhere, so the sample spacing is 1):
 //   main          two parallel planes z = 0 and z = gap, n = 1e5 points, half on each, uniform in a
@@ -52,12 +54,14 @@
 //   sweep_summary sets=... r=3 k=8 rho=0.25 default=1 worst_cross_vs_rsig=... mean_cross_vs_rsig=... connected=3/3
 //
 // build: n points (1e6; 2e5 with --quick) on the main sheets at gap 2; per round the r-SIG, the
-// ellipsoidal graph (defaults) and the ellipsoidal graph with minimum_axis_ratio(1) (every ellipsoid
+// ellipsoidal graph (defaults), the ellipsoidal graph with minimum_axis_ratio(1) (every ellipsoid
 // a sphere: the r-SIG's edges, which sphere_same_edges checks; its time over the r-SIG's is the cost
-// of the PCA and the ellipsoid machinery alone), in an order that alternates between rounds, each
-// timed in CPU seconds (clocks.h; single-threaded, so about the wall time on an idle machine).
-// build_ratio = esig / rsig CPU time of the round, sphere_ratio = esig_sphere / rsig; build_median
-// gives the median of each time and of the paired ratios. Goal: build_ratio <= 2 at 1e6 points.
+// of the PCA and the ellipsoid machinery alone, with its search for k = 8 neighbours) and the same
+// with pca_neighbors(r) (the r-SIG's neighbour search, so what remains is the PCA and the rest), in
+// an order that reverses between rounds, each timed in CPU seconds (clocks.h; single-threaded, so
+// about the wall time on an idle machine; the wall times are printed too). build_ratio = esig / rsig
+// CPU time of the round, sphere_ratio = esig_sphere / rsig, sphere_kr_ratio = esig_sphere_kr / rsig;
+// build_median gives the median of each time and of the paired ratios. Goal: build_ratio <= 2 at 1e6.
 //
 // surface: Point_set_surface_3 on the main sheets at gap 2 (2e4 points, sigma = 0.1) built on the
 // given graph (r-SIG or ellipsoidal, r = 3), with Euclidean and geodesic weights; projection() of
@@ -66,7 +70,9 @@
 // (so that the rim of the sheets plays no part). A converged point is on a sheet if it is within
 // 0.5 of its height, else `between_sheets`: the surface crossed the gap, the failure the ellipsoids
 // should reduce. For the near queries own_sheet/other_sheet say whether the sheet reached is that of
-// the query. rms_height is the RMS distance of the points on a sheet to its plane.
+// the query. rms_height is the RMS distance of the points on a sheet to its plane;
+// mean_sampling_radius and mean_bandwidth are the surface's r(x) and bandwidth at the queries
+// (Evaluation), which the graph's edge lengths set.
 //
 // Usage: benchmark_ellipsoidal_sheets [--quick] [--rounds N] [--part sheets|heldout|sweep|build|surface]...
 //   --quick: every set with 2e4 points, the surface with 5e3 points and a quarter of the queries,
@@ -417,38 +423,42 @@ void build_times(std::size_t n, int rounds)
 {
   const double gap = 2;
   const Cloud c = planes(n, gap, 0.1, 20260101);
+  // 0: the r-SIG, 1: the ellipsoidal graph (defaults), 2: with spheres (rho = 1, k = 8),
+  // 3: with spheres and k = r (the r-SIG's neighbour search: what is left is the PCA and the rest)
+  const char* names[4] = {"rsig", "esig", "esig_sphere", "esig_sphere_kr"};
   for(std::size_t r : {3, 5}) {
-    std::vector<double> rc, ec, sc, rw, ew, sw, ratio, sphere_ratio;
+    std::vector<double> cpu[4], wall[4], ratio[4];
     for(int round = 0; round < rounds; ++round) {
-      Timed_graph t[3]; // rsig, esig, esig with spheres
-      const int order[2][3] = {{0, 1, 2}, {2, 1, 0}};
+      Timed_graph t[4];
+      const int order[2][4] = {{0, 1, 2, 3}, {3, 2, 1, 0}};
       for(int j : order[round % 2]) {
         if(j == 0) t[0] = timed_rsig(c, r);
         else if(j == 1) t[1] = timed_esig(c, r, default_k, default_rho);
-        else t[2] = timed_esig(c, r, default_k, 1.0);
+        else if(j == 2) t[2] = timed_esig(c, r, default_k, 1.0);
+        else t[3] = timed_esig(c, r, r, 1.0);
       }
-      const bool same = t[2].graph.edges == t[0].graph.edges;
-      rc.push_back(t[0].cpu);
-      ec.push_back(t[1].cpu);
-      sc.push_back(t[2].cpu);
-      rw.push_back(t[0].wall);
-      ew.push_back(t[1].wall);
-      sw.push_back(t[2].wall);
-      ratio.push_back(t[1].cpu / t[0].cpu);
-      sphere_ratio.push_back(t[2].cpu / t[0].cpu);
-      std::printf("build points=%zu gap=%g r=%zu round=%d order=%s rsig_cpu_s=%.3f esig_cpu_s=%.3f esig_sphere_cpu_s=%.3f "
-                  "rsig_s=%.3f esig_s=%.3f esig_sphere_s=%.3f rsig_edges=%zu esig_edges=%zu build_ratio=%.3f "
-                  "sphere_ratio=%.3f sphere_same_edges=%s\n",
-                  n, gap, r, round + 1, round % 2 ? "sphere,esig,rsig" : "rsig,esig,sphere", t[0].cpu, t[1].cpu, t[2].cpu,
-                  t[0].wall, t[1].wall, t[2].wall, t[0].graph.edges.size(), t[1].graph.edges.size(), ratio.back(),
-                  sphere_ratio.back(), same ? "yes" : "no");
+      const bool same = t[2].graph.edges == t[0].graph.edges && t[3].graph.edges == t[0].graph.edges;
+      std::printf("build points=%zu gap=%g r=%zu round=%d order=%s", n, gap, r, round + 1,
+                  round % 2 ? "kr,sphere,esig,rsig" : "rsig,esig,sphere,kr");
+      for(int j = 0; j < 4; ++j) {
+        cpu[j].push_back(t[j].cpu);
+        wall[j].push_back(t[j].wall);
+        ratio[j].push_back(t[j].cpu / t[0].cpu);
+        std::printf(" %s_cpu_s=%.3f", names[j], t[j].cpu);
+      }
+      for(int j = 0; j < 4; ++j) std::printf(" %s_s=%.3f", names[j], t[j].wall);
+      std::printf(" rsig_edges=%zu esig_edges=%zu build_ratio=%.3f sphere_ratio=%.3f sphere_kr_ratio=%.3f "
+                  "sphere_same_edges=%s\n",
+                  t[0].graph.edges.size(), t[1].graph.edges.size(), ratio[1].back(), ratio[2].back(), ratio[3].back(),
+                  same ? "yes" : "no");
       std::fflush(stdout);
     }
-    const double m = median(ratio);
-    std::printf("build_median points=%zu gap=%g r=%zu rounds=%d rsig_cpu_s=%.3f esig_cpu_s=%.3f esig_sphere_cpu_s=%.3f "
-                "rsig_s=%.3f esig_s=%.3f esig_sphere_s=%.3f build_ratio=%.3f sphere_ratio=%.3f met=%s\n",
-                n, gap, r, rounds, median(rc), median(ec), median(sc), median(rw), median(ew), median(sw), m,
-                median(sphere_ratio), m <= 2 ? "yes" : "no");
+    const double m = median(ratio[1]);
+    std::printf("build_median points=%zu gap=%g r=%zu rounds=%d", n, gap, r, rounds);
+    for(int j = 0; j < 4; ++j) std::printf(" %s_cpu_s=%.3f", names[j], median(cpu[j]));
+    for(int j = 0; j < 4; ++j) std::printf(" %s_s=%.3f", names[j], median(wall[j]));
+    std::printf(" build_ratio=%.3f sphere_ratio=%.3f sphere_kr_ratio=%.3f met=%s\n", m, median(ratio[2]),
+                median(ratio[3]), m <= 2 ? "yes" : "no");
     std::fflush(stdout);
   }
 }
@@ -493,7 +503,13 @@ void surface(std::size_t n, std::size_t between_queries, std::size_t near_querie
       for(int kind = 0; kind < 2; ++kind) { // 0: between, 1: near
         std::size_t count = 0, converged = 0, on_sheet = 0, own = 0, other = 0, between = 0;
         std::size_t status[5] = {0, 0, 0, 0, 0};
-        double squares = 0;
+        double squares = 0, sampling = 0, bandwidth = 0;
+        for(std::size_t i = 0; i < q.size(); ++i) {
+          if((near_sheet[i] < 0) != (kind == 0)) continue;
+          const auto e = surf.evaluate(q[i]);
+          sampling += e.sampling_radius;
+          bandwidth += e.bandwidth;
+        }
         const double w1 = now();
         for(std::size_t i = 0; i < q.size(); ++i) {
           if((near_sheet[i] < 0) != (kind == 0)) continue;
@@ -517,15 +533,16 @@ void surface(std::size_t n, std::size_t between_queries, std::size_t near_querie
         const double proj = now() - w1;
         std::printf("surface points=%zu gap=%g graph=%s distance=%s r=%zu edges=%zu cross=%zu queries=%s count=%zu "
                     "converged=%zu on_sheet=%zu own_sheet=%zu other_sheet=%zu between_sheets=%zu outside_domain=%zu "
-                    "no_support=%zu outside_boundary=%zu no_convergence=%zu rms_height=%.4f build_s=%.3f "
-                    "us_per_projection=%.1f\n",
+                    "no_support=%zu outside_boundary=%zu no_convergence=%zu rms_height=%.4f mean_sampling_radius=%.3f "
+                    "mean_bandwidth=%.3f build_s=%.3f us_per_projection=%.1f\n",
                     n, gap, which == 0 ? "rsig" : "esig",
                     distance == PG::Surface_distance::euclidean ? "euclidean" : "geodesic", r, gs.edges, gs.cross,
                     kind == 0 ? "between" : "near", count, converged, on_sheet, own, other, between,
                     status[int(PG::Projection_status::outside_domain)], status[int(PG::Projection_status::no_support)],
                     status[int(PG::Projection_status::outside_boundary)],
                     status[int(PG::Projection_status::no_convergence)],
-                    on_sheet ? std::sqrt(squares / double(on_sheet)) : 0.0, build, 1e6 * proj / double(count ? count : 1));
+                    on_sheet ? std::sqrt(squares / double(on_sheet)) : 0.0, sampling / double(count ? count : 1),
+                    bandwidth / double(count ? count : 1), build, 1e6 * proj / double(count ? count : 1));
         std::fflush(stdout);
       }
     }

@@ -556,12 +556,14 @@ void check_radii(const std::string& what, const PG::Influence_graph& g, const O:
   }
 }
 
-// The ellipsoid fields of two results are identical, bit for bit.
-void compare_ellipsoids(const std::string& what, const Graph& a, const Graph& b, Problems& pr)
+// The ellipsoid fields of two results are identical, bit for bit. The semi-axes are t_i s_p r_p, so
+// results for different r share only S, s and the axes.
+void compare_ellipsoids(const std::string& what, const Graph& a, const Graph& b, Problems& pr,
+                        bool same_radii = true)
 {
   if (a.shape != b.shape) pr.push_back(what + ": shape differs");
   if (a.scale != b.scale) pr.push_back(what + ": scale differs");
-  if (a.semi_axes != b.semi_axes) pr.push_back(what + ": semi_axes differ");
+  if (same_radii && a.semi_axes != b.semi_axes) pr.push_back(what + ": semi_axes differ");
   if (a.axes != b.axes) pr.push_back(what + ": axes differ");
 }
 
@@ -584,11 +586,14 @@ void compare_same(const std::string& what, const Graph& a, const Graph& b, Probl
 // manual, "Ellipsoids of Influence"): S symmetric bit for bit, s >= 1, semi-axes positive and
 // ascending, the longest s r_p, the ratio of the shortest to the longest at least rho, the volume
 // that of the ball of radius r_p (product of the semi-axes r_p^d), orthonormal axes, and S the
-// quadric of those axes: S a_j = (A / t_j)^2 ... precisely S a_j = (longest / semi-axis j)^2 a_j.
+// quadric of those axes: S a_j = lambda_j a_j with lambda_j = 1 / t_j^2 = (longest / semi-axis j)^2.
 // The tolerances are far above rounding (a few ulps of a d x d eigen-decomposition) and far below
-// any real error.
+// any real error. Semi-axes below the normal range (r_p subnormal, as in the 1-ulp perturbations
+// of 0) carry only their absolute precision of 2^-1074: for them only the sign, the order and the
+// longest semi-axis (to that absolute precision) are checked; S, s and the axes do not depend on the
+// magnitude and are checked in full.
 struct Shape_tally {
-  std::size_t ellipsoids = 0, anisotropic = 0, clamped = 0;
+  std::size_t ellipsoids = 0, anisotropic = 0, clamped = 0, subnormal = 0;
   double worst_orthonormality = 0, worst_eigen = 0, worst_volume = 0, worst_longest = 0;
 };
 
@@ -613,16 +618,33 @@ void check_shapes(const std::string& what, const Graph& g, const O::Influence_or
       pr.push_back(at + "scale " + pt::format_double(s) + " is not a finite number >= 1");
       return;
     }
+    // Orthonormal axes.
+    double worst = 0;
+    for (std::size_t i = 0; i < d; ++i)
+      for (std::size_t j = i; j < d; ++j) {
+        double dot = 0;
+        for (std::size_t k = 0; k < d; ++k) dot += x[i * d + k] * x[j * d + k];
+        worst = std::max(worst, std::fabs(dot - (i == j ? 1.0 : 0.0)));
+      }
+    t.worst_orthonormality = std::max(t.worst_orthonormality, worst);
+    if (!(worst <= 1e-12)) pr.push_back(at + "axes not orthonormal (error " + pt::format_double(worst) + ")");
+    const double rp = O::length_of(o.squared_radius(p, r));
+    const bool normal = ratio * rp >= std::ldexp(std::numeric_limits<double>::min(), 20);
     for (std::size_t j = 0; j < d; ++j)
-      if (!(a[j] > 0) || !std::isfinite(a[j]) || (j > 0 && !(a[j - 1] <= a[j]))) {
+      if (!((normal ? a[j] > 0 : a[j] >= 0) && std::isfinite(a[j])) || (j > 0 && !(a[j - 1] <= a[j]))) {
         pr.push_back(at + "semi-axes not positive and ascending: " + describe_row(a, d));
         return;
       }
-    const double rp = O::length_of(o.squared_radius(p, r));
     const double longest = a[d - 1];
-    const double longest_error = std::fabs(longest - s * rp) / (s * rp);
-    t.worst_longest = std::max(t.worst_longest, longest_error);
-    if (!(longest_error <= 1e-12))
+    const double longest_error = std::fabs(longest - s * rp);
+    if (!normal) {
+      ++t.subnormal;
+      if (!(longest_error <= 1e-12 * s * rp + 2 * std::numeric_limits<double>::denorm_min()))
+        pr.push_back(at + "longest semi-axis " + pt::format_double(longest) + ", s r_p = " + pt::format_double(s * rp));
+      continue;
+    }
+    t.worst_longest = std::max(t.worst_longest, longest_error / (s * rp));
+    if (!(longest_error <= 1e-12 * s * rp))
       pr.push_back(at + "longest semi-axis " + pt::format_double(longest) + ", s r_p = " + pt::format_double(s * rp));
     if (!(a[0] / longest >= ratio * (1 - 1e-12)))
       pr.push_back(at + "shortest / longest = " + pt::format_double(a[0] / longest) + " < minimum_axis_ratio " +
@@ -636,16 +658,6 @@ void check_shapes(const std::string& what, const Graph& g, const O::Influence_or
     if (!(std::fabs(log_volume) <= 1e-9))
       pr.push_back(at + "the product of the semi-axes " + describe_row(a, d) + " is not r_p^d (r_p = " +
                    pt::format_double(rp) + "): log ratio " + pt::format_double(log_volume));
-    // Orthonormal axes.
-    double worst = 0;
-    for (std::size_t i = 0; i < d; ++i)
-      for (std::size_t j = i; j < d; ++j) {
-        double dot = 0;
-        for (std::size_t k = 0; k < d; ++k) dot += x[i * d + k] * x[j * d + k];
-        worst = std::max(worst, std::fabs(dot - (i == j ? 1.0 : 0.0)));
-      }
-    t.worst_orthonormality = std::max(t.worst_orthonormality, worst);
-    if (!(worst <= 1e-12)) pr.push_back(at + "axes not orthonormal (error " + pt::format_double(worst) + ")");
     // S a_j = lambda_j a_j with lambda_j = (longest / a_j)^2 = 1 / t_j^2, so a_j^T S a_j = lambda_j.
     double worst_eigen = 0;
     for (std::size_t j = 0; j < d; ++j) {
@@ -740,7 +752,8 @@ void oracle_checks(const pg_gen::Named_points<D>& in, std::size_t index, Sweep_t
         given = o.read(closed.shape, closed.scale);
         forms = o.forms(given);
       } else {
-        compare_ellipsoids(what + " vs " + describe(s, first->r, false) + " (ellipsoids depend on r)", closed, *first, pr);
+        compare_ellipsoids(what + " vs " + describe(s, first->r, false) + " (ellipsoids depend on r)", closed, *first, pr,
+                           false);
       }
       compare_ellipsoids(describe(s, r, true) + " vs closed (ellipsoids depend on strictness)", strict, closed, pr);
       const auto expected = o.graphs(r, given, forms);
@@ -769,7 +782,9 @@ struct Bounds_tally {
 
 // Every edge pq has |pq| <= A_p + A_q (A: the longest semi-axis, grown by 1e-9), and every pair
 // with |pq| <= a_p + a_q (a: the shortest, shrunk by 1e-9) is an edge: rho_p(w) lies between the
-// two for every direction. Decided exactly: D(p,q) against (x + y)^2 with x, y the doubles.
+// two for every direction. Decided exactly: D(p,q) against (x + y)^2 with x, y the doubles. A
+// subnormal semi-axis is only accurate to its absolute spacing, so the margins also add and
+// subtract two of those (2^-1074 each).
 void check_sandwich(const std::string& what, const Graph& g, const O::Influence_oracle& o, Bounds_tally& t,
                     Problems& pr)
 {
@@ -781,8 +796,11 @@ void check_sandwich(const std::string& what, const Graph& g, const O::Influence_
       const std::size_t p = reps[a], q = reps[b];
       const Q& D2 = o.squared_distance_between(p, q);
       const bool edge = std::binary_search(g.edges.begin(), g.edges.end(), Edge(p, q));
-      const double Ap = g.semi_axes_of(p)[d - 1] * (1 + 1e-9), Aq = g.semi_axes_of(q)[d - 1] * (1 + 1e-9);
-      const double ap = g.semi_axes_of(p)[0] * (1 - 1e-9), aq = g.semi_axes_of(q)[0] * (1 - 1e-9);
+      const double tiny = 2 * std::numeric_limits<double>::denorm_min();
+      const auto grow = [&](double x) { return x * (1 + 1e-9) + tiny; };
+      const auto shrink = [&](double x) { return std::max(0.0, x * (1 - 1e-9) - tiny); };
+      const double Ap = grow(g.semi_axes_of(p)[d - 1]), Aq = grow(g.semi_axes_of(q)[d - 1]);
+      const double ap = shrink(g.semi_axes_of(p)[0]), aq = shrink(g.semi_axes_of(q)[0]);
       ++t.pairs;
       const bool within_longest = E::within_sum(D2, Ap, Aq), within_shortest = E::within_sum(D2, ap, aq);
       if (edge && !within_longest)
@@ -1120,7 +1138,8 @@ void check_shape_invariants(std::size_t count)
     }
   });
   std::cout << D << "D shape invariants: " << t.ellipsoids << " ellipsoids (" << t.anisotropic << " anisotropic, "
-            << t.clamped << " with the shortest axis clamped to the ratio); worst errors: orthonormality "
+            << t.clamped << " with the shortest axis clamped to the ratio, " << t.subnormal
+            << " with subnormal semi-axes); worst errors: orthonormality "
             << t.worst_orthonormality << ", S a_j = lambda_j a_j " << t.worst_eigen << ", log volume " << t.worst_volume
             << ", longest semi-axis " << t.worst_longest << std::endl;
   CHECK(failures == 0);
