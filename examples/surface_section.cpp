@@ -6,13 +6,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 
 // The implicit function of a point-cloud surface over a plane section, with Euclidean and with
-// geodesic weights. The cloud is a sheet folded into a "C" around a thin cavity: two walls 0.08
+// geodesic weights, on the r-sphere-of-influence graph and on the ellipsoidal one. The cloud is a sheet folded into a "C" around a thin cavity: two walls 0.08
 // apart, joined by a half cylinder; from the middle of the cavity the support of the weights
 // (about 0.07) reaches both walls. The section y = 0.5 crosses both walls and the fold. The image
 // (left: Euclidean, right: geodesic) shows f in a blue-white-red map (blue negative, red positive,
 // saturated at |f| = 0.04), its zero level in black and the cloud points within 0.008 of the
-// section in green. Euclidean weights average both walls inside the cavity and make a false
-// surface there; geodesic weights, which reach the far wall only around the fold, do not. (The
+// section in green; the top row is built on the r-SIG, the bottom row on the ellipsoidal r-SIG.
+// Euclidean weights average both walls inside the cavity and make a false surface there; geodesic
+// weights, which reach the far wall only around the fold, do not. (The
 // light specks away from the cloud on the left: Euclidean supports of only two points, which leave
 // the normal undetermined.)
 //
@@ -145,13 +146,16 @@ int main(int argc, char** argv)
   // The window of the section: x across the fold, z across both walls.
   const std::size_t width = 300, height = 120, margin = 8;
   const double x0 = 0.45, z0 = -0.1, pixel = 0.7 / double(width); // z up to z0 + height * pixel = 0.18
-  const std::size_t image_width = 2 * width + 3 * margin, image_height = height + 2 * margin;
+  const std::size_t image_width = 2 * width + 3 * margin, image_height = 2 * height + 3 * margin;
   std::vector<std::uint8_t> rgb(3 * image_width * image_height, 255);
 
-  std::size_t false_crossings[2] = {0, 0};
-  for(int k = 0; k < 2; ++k) {
+  std::size_t false_crossings[2][2] = {{0, 0}, {0, 0}}; // [graph][distance]
+  for(int panel = 0; panel < 4; ++panel) {
+    const int k = panel % 2, g = panel / 2;
+    std::size_t& false_crossing = false_crossings[g][k];
     PG::Point_set_surface_options o;
     o.distance = k == 0 ? PG::Surface_distance::euclidean : PG::Surface_distance::geodesic;
+    o.graph = g == 0 ? PG::Surface_graph::r_sphere_of_influence : PG::Surface_graph::ellipsoidal_sphere_of_influence;
     o.eta = 6;
     const PG::Point_set_surface_3<K> surface(cloud, o);
     // f at the pixel centres; row 0 is the top of the picture.
@@ -162,13 +166,13 @@ int main(int argc, char** argv)
     const auto crossing = [&](std::size_t i, std::size_t j) { // a zero of f between two pixels, not a jump of its sign
       return (f[i] > 0) != (f[j] > 0) && std::abs(f[i] - f[j]) < 3 * pixel;
     };
-    const std::size_t left = margin + std::size_t(k) * (width + margin);
+    const std::size_t left = margin + std::size_t(k) * (width + margin), top = margin + std::size_t(g) * (height + margin);
     for(std::size_t r = 0; r < height; ++r)
       for(std::size_t c = 0; c < width; ++c) {
         const std::size_t i = r * width + c;
         const bool zero = (c + 1 < width && crossing(i, i + 1)) || (r + 1 < height && crossing(i, i + width));
         const std::array<std::uint8_t, 3> colour = zero ? std::array<std::uint8_t, 3>{{0, 0, 0}} : diverging(f[i], 0.04);
-        std::copy(colour.begin(), colour.end(), rgb.begin() + std::ptrdiff_t(3 * ((margin + r) * image_width + left + c)));
+        std::copy(colour.begin(), colour.end(), rgb.begin() + std::ptrdiff_t(3 * ((top + r) * image_width + left + c)));
       }
     // Zero crossings inside the cavity, away from the fold and the walls: there should be none.
     for(std::size_t c = 0; c < width; ++c) {
@@ -176,7 +180,7 @@ int main(int argc, char** argv)
       if(x > 0.9) continue;
       for(std::size_t r = 0; r + 1 < height; ++r) {
         const double z = z0 + (double(height - r) - 0.5) * pixel;
-        if(z < 0.8 * gap && z - pixel > 0.2 * gap && crossing(r * width + c, (r + 1) * width + c)) ++false_crossings[k];
+        if(z < 0.8 * gap && z - pixel > 0.2 * gap && crossing(r * width + c, (r + 1) * width + c)) ++false_crossing;
       }
     }
     // The cloud points near the section, as 2 x 2 green dots.
@@ -186,7 +190,7 @@ int main(int argc, char** argv)
       if(c < 0 || r < 0 || c >= double(width - 1) || r >= double(height - 1)) continue;
       for(std::size_t dr = 0; dr < 2; ++dr)
         for(std::size_t dc = 0; dc < 2; ++dc) {
-          std::uint8_t* px = &rgb[3 * ((margin + std::size_t(r) + dr) * image_width + left + std::size_t(c) + dc)];
+          std::uint8_t* px = &rgb[3 * ((top + std::size_t(r) + dr) * image_width + left + std::size_t(c) + dc)];
           px[0] = 0;
           px[1] = 150;
           px[2] = 0;
@@ -195,15 +199,16 @@ int main(int argc, char** argv)
   }
 
   std::cout << cloud.size() << " points on a folded sheet, walls " << gap << " apart\n"
-            << "zero crossings of f inside the cavity along the section: Euclidean " << false_crossings[0]
-            << ", geodesic " << false_crossings[1] << "\n";
+            << "zero crossings of f inside the cavity along the section:\n"
+            << "  r-SIG: Euclidean " << false_crossings[0][0] << ", geodesic " << false_crossings[0][1] << "\n"
+            << "  ellipsoidal r-SIG: Euclidean " << false_crossings[1][0] << ", geodesic " << false_crossings[1][1] << "\n";
   if(!write_png(output, image_width, image_height, rgb)) {
     std::cerr << "cannot write " << output << "\n";
     return 1;
   }
   std::cout << "wrote " << output << " (" << image_width << " x " << image_height << ")\n";
   // The point of the picture: a false surface in the cavity with Euclidean weights only.
-  if(false_crossings[1] != 0 || false_crossings[0] == 0) {
+  if(false_crossings[0][1] != 0 || false_crossings[1][1] != 0 || false_crossings[0][0] == 0) {
     std::cerr << "unexpected zero crossings inside the cavity\n";
     return 1;
   }
