@@ -80,7 +80,13 @@ public:
     }
     const double length = std::sqrt(w2);
     const double eps = (f.delta + 2 * unit * length) * (1 + 4 * unit);
-    const Bounds bp = bounds(p, a, w, w2, length, eps), bq = bounds(q, b, w, w2, length, eps);
+    // One ellipsoid that reaches the other end (a < 1) decides alone; both far short of it
+    // (a > 4: each radius below half the distance) decide without a square root.
+    const Bounds bp = bounds(p, a, w, w2, length, eps);
+    if(bp.high < 1) return true;
+    const Bounds bq = bounds(q, b, w, w2, length, eps);
+    if(bq.high < 1) return true;
+    if(bp.low > 4 && bq.low > 4) return false;
     const double inf = std::numeric_limits<double>::infinity();
     const double high = (root_inverse(bp.low, inf) + root_inverse(bq.low, inf)) * (1 + 8 * unit);
     if(high < 1) return false;
