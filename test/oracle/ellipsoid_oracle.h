@@ -111,12 +111,11 @@ public:
   explicit Ellipsoid_oracle(const Range& input) : sites_(input)
   {
     const auto& reps = sites_.representatives();
-    slot_.assign(sites_.number_of_points(), reps.size());
-    for (std::size_t a = 0; a < reps.size(); ++a) slot_[reps[a]] = a;
     const std::size_t m = reps.size();
     w_.resize(m * m);
     for (std::size_t a = 0; a < m; ++a)
-      for (std::size_t b = a + 1; b < m; ++b) w_[a * m + b] = difference(sites_.points()[reps[b]], sites_.points()[reps[a]]);
+      for (std::size_t b = a + 1; b < m; ++b)
+        w_[a * m + b] = difference(sites_.points()[reps[b]], sites_.points()[reps[a]]);
   }
 
   /// the plain r-SIG oracle on the same points (sites, distances, radii, witnesses)
@@ -209,8 +208,7 @@ public:
 
 private:
   Influence_oracle sites_;
-  std::vector<std::size_t> slot_; // representative -> slot
-  std::vector<Point> w_;          // [a*m+b], a < b: site b - site a
+  std::vector<Point> w_; // [a*m+b], a < b: site b - site a
 };
 
 // ---------------------------------------------------------------------------

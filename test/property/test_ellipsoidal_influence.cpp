@@ -7,7 +7,7 @@
 // matrices S_p and scales s_p the library reports, as exact rationals, and decides every pair
 // from the definition (|pq| <= rho_p + rho_q) with the exact r_p. What the PCA must produce is
 // checked separately, as invariants of the reported ellipsoids (symmetry, scale, semi-axes,
-// volume, orthonormal axes), and exactly where the definition fixes it: ratio 1 and isotropic
+// volume, orthonormal axes, the eigenvalues of S), and exactly where the definition fixes it: ratio 1 and isotropic
 // neighbourhoods give the sphere, S_p = I and s_p = 1, bit for bit.
 //
 // Catch2 tags: [2d], [3d], [5d] (one CTest entry each); within them [oracle] (the oracle's own
@@ -39,6 +39,8 @@
 #include <CGAL/Proximity_graphs/ellipsoidal_sphere_of_influence_graph.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 #include <CGAL/Proximity_graphs/sphere_of_influence_graph.h>
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -582,11 +584,14 @@ void compare_same(const std::string& what, const Graph& a, const Graph& b, Probl
   compare_ellipsoids(what, a, b, pr);
 }
 
-// The invariants of the reported ellipsoid of every site (section 4 of the brief of these tests;
-// manual, "Ellipsoids of Influence"): S symmetric bit for bit, s >= 1, semi-axes positive and
+// The invariants of the reported ellipsoid of every site (manual, section "Ellipsoids of Influence",
+// and the documentation of Ellipsoidal_influence_graph): S symmetric bit for bit, s >= 1, semi-axes positive and
 // ascending, the longest s r_p, the ratio of the shortest to the longest at least rho, the volume
-// that of the ball of radius r_p (product of the semi-axes r_p^d), orthonormal axes, and S the
-// quadric of those axes: S a_j = lambda_j a_j with lambda_j = 1 / t_j^2 = (longest / semi-axis j)^2.
+// that of the ball of radius r_p (product of the semi-axes r_p^d), orthonormal axes, the
+// eigenvalues of S (computed here in long double, independently of the library's decomposition) at
+// least 1 and equal to lambda_j = 1 / t_j^2 = (longest / semi-axis j)^2, and S the quadric of the
+// reported axes: S a_j = lambda_j a_j. The eigenvalue check and the axis checks are separate on
+// purpose: S decides the edges, the axes are only reported.
 // The tolerances are far above rounding (a few ulps of a d x d eigen-decomposition) and far below
 // any real error. Semi-axes below the normal range (r_p subnormal, as in the 1-ulp perturbations
 // of 0) carry only their absolute precision of 2^-1074: for them only the sign, the order and the
@@ -594,8 +599,20 @@ void compare_same(const std::string& what, const Graph& a, const Graph& b, Probl
 // magnitude and are checked in full.
 struct Shape_tally {
   std::size_t ellipsoids = 0, anisotropic = 0, clamped = 0, subnormal = 0;
-  double worst_orthonormality = 0, worst_eigen = 0, worst_volume = 0, worst_longest = 0;
+  double worst_orthonormality = 0, worst_eigen = 0, worst_volume = 0, worst_longest = 0, worst_spectrum = 0;
 };
+
+// The eigenvalues of the d x d symmetric row-major S, ascending, in long double.
+std::vector<long double> eigenvalues_of(const double* S, std::size_t d)
+{
+  Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> m(d, d);
+  for (std::size_t j = 0; j < d; ++j)
+    for (std::size_t k = 0; k < d; ++k) m(Eigen::Index(j), Eigen::Index(k)) = S[j * d + k];
+  Eigen::SelfAdjointEigenSolver<decltype(m)> solver(m, Eigen::EigenvaluesOnly);
+  std::vector<long double> out(d);
+  for (std::size_t j = 0; j < d; ++j) out[j] = solver.eigenvalues()[Eigen::Index(j)];
+  return out;
+}
 
 void check_shapes(const std::string& what, const Graph& g, const O::Influence_oracle& o, std::size_t r, double ratio,
                   Shape_tally& t, Problems& pr)
@@ -627,7 +644,11 @@ void check_shapes(const std::string& what, const Graph& g, const O::Influence_or
         worst = std::max(worst, std::fabs(dot - (i == j ? 1.0 : 0.0)));
       }
     t.worst_orthonormality = std::max(t.worst_orthonormality, worst);
-    if (!(worst <= 1e-12)) pr.push_back(at + "axes not orthonormal (error " + pt::format_double(worst) + ")");
+    if (!(worst <= 1e-12))
+      pr.push_back(at + "axes not orthonormal (error " + pt::format_double(worst) + "): " + describe_row(x, d * d));
+    const std::vector<long double> mu = eigenvalues_of(S, d);
+    if (!(mu[0] >= 1 - 1e-12L))
+      pr.push_back(at + "S has the eigenvalue " + pt::format_double(double(mu[0])) + " < 1: " + describe_row(S, d * d));
     const double rp = O::length_of(o.squared_radius(p, r));
     const bool normal = ratio * rp >= std::ldexp(std::numeric_limits<double>::min(), 20);
     for (std::size_t j = 0; j < d; ++j)
@@ -658,6 +679,17 @@ void check_shapes(const std::string& what, const Graph& g, const O::Influence_or
     if (!(std::fabs(log_volume) <= 1e-9))
       pr.push_back(at + "the product of the semi-axes " + describe_row(a, d) + " is not r_p^d (r_p = " +
                    pt::format_double(rp) + "): log ratio " + pt::format_double(log_volume));
+    // The spectrum of S: mu ascending against lambda_j = (longest / a_j)^2 descending in j.
+    double worst_spectrum = 0;
+    for (std::size_t j = 0; j < d; ++j) {
+      const long double lambda = (long double)(longest / a[d - 1 - j]) * (long double)(longest / a[d - 1 - j]);
+      worst_spectrum = std::max(worst_spectrum, double(std::fabs(mu[j] - lambda) / lambda));
+    }
+    t.worst_spectrum = std::max(t.worst_spectrum, worst_spectrum);
+    if (!(worst_spectrum <= 1e-10))
+      pr.push_back(at + "the eigenvalues of S are not (longest / semi-axis)^2 (relative error " +
+                   pt::format_double(worst_spectrum) + "): S " + describe_row(S, d * d) + ", semi-axes " +
+                   describe_row(a, d));
     // S a_j = lambda_j a_j with lambda_j = (longest / a_j)^2 = 1 / t_j^2, so a_j^T S a_j = lambda_j.
     double worst_eigen = 0;
     for (std::size_t j = 0; j < d; ++j) {
@@ -673,8 +705,9 @@ void check_shapes(const std::string& what, const Graph& g, const O::Influence_or
     }
     t.worst_eigen = std::max(t.worst_eigen, worst_eigen);
     if (!(worst_eigen <= 1e-10))
-      pr.push_back(at + "S is not the quadric of the axes and semi-axes (relative error " + pt::format_double(worst_eigen) +
-                   "): S " + describe_row(S, d * d) + ", semi-axes " + describe_row(a, d));
+      pr.push_back(at + "S is not the quadric of the axes and semi-axes (relative error " +
+                   pt::format_double(worst_eigen) + "): S " + describe_row(S, d * d) + ", semi-axes " +
+                   describe_row(a, d));
     if (pr.size() > 8) return;
   }
 }
@@ -752,8 +785,8 @@ void oracle_checks(const pg_gen::Named_points<D>& in, std::size_t index, Sweep_t
         given = o.read(closed.shape, closed.scale);
         forms = o.forms(given);
       } else {
-        compare_ellipsoids(what + " vs " + describe(s, first->r, false) + " (ellipsoids depend on r)", closed, *first, pr,
-                           false);
+        compare_ellipsoids(what + " vs " + describe(s, first->r, false) + " (ellipsoids depend on r)", closed, *first,
+                           pr, false);
       }
       compare_ellipsoids(describe(s, r, true) + " vs closed (ellipsoids depend on strictness)", strict, closed, pr);
       const auto expected = o.graphs(r, given, forms);
@@ -763,6 +796,7 @@ void oracle_checks(const pg_gen::Named_points<D>& in, std::size_t index, Sweep_t
         check_layout(w, *g, o, r, s, false, pr);
         compare_edges(w, g->edges, is_strict ? expected.second : expected.first, pr);
         check_radii(w, *g, so, r, pr);
+        check_duplicates_share(w, *g, so, pr);
       }
       if (expected.first != expected.second) ++t.ties;
       if (expected.first != so.sphere_of_influence_graph(r, false)) ++t.differs_from_sig;
@@ -828,7 +862,7 @@ void check_sandwich(const std::string& what, const Graph& g, const O::Influence_
 template <class Pts>
 void check_pruned(const std::string& what, const Pts& pts, const E::Ellipsoid_oracle& o, std::size_t r,
                   const Shape_params& s, bool strict, double F, const Graph& unpruned, std::size_t& with_virtual,
-                  Problems& pr)
+                  std::size_t& bitwise_threshold, Problems& pr)
 {
   const Graph g = esig_pruned(pts, r, s, strict, F);
   check_layout(what, g, o, r, s, true, pr);
@@ -839,11 +873,12 @@ void check_pruned(const std::string& what, const Pts& pts, const E::Ellipsoid_or
   std::vector<double> lengths;
   for (const Q& x : len2) lengths.push_back(O::length_of(x));
   const double reference = PG::interquartile_prune_threshold(lengths, F);
-  if (!(g.prune_threshold == reference ||
-        std::fabs(g.prune_threshold - reference) <= 1e-12 * std::fabs(reference) + 16 * (1 + F) * 4.9e-324))
+  const double tolerance = 1e-12 * std::fabs(reference) + 16 * (1 + F) * std::numeric_limits<double>::denorm_min();
+  if (!(g.prune_threshold == reference || std::fabs(g.prune_threshold - reference) <= tolerance))
     pr.push_back(what + ": threshold " + pt::format_double(g.prune_threshold) +
                  ", interquartile_prune_threshold of the correctly rounded lengths " + pt::format_double(reference));
   if (!g.virtual_edges().empty()) ++with_virtual;
+  bitwise_threshold += g.prune_threshold == reference;
   Edges both = g.real_edges();
   const Edges v = g.virtual_edges();
   both.insert(both.end(), v.begin(), v.end());
@@ -851,7 +886,8 @@ void check_pruned(const std::string& what, const Pts& pts, const E::Ellipsoid_or
   if (both != g.edges) pr.push_back(what + ": real_edges() and virtual_edges() do not partition the edges");
   Edges out;
   PG::ellipsoidal_sphere_of_influence_graph(
-      pts, r, std::back_inserter(out), P::pca_neighbors(s.k).minimum_axis_ratio(s.ratio).strict(strict).prune_factor(F));
+      pts, r, std::back_inserter(out),
+      P::pca_neighbors(s.k).minimum_axis_ratio(s.ratio).strict(strict).prune_factor(F));
   compare_edges(what + " (output iterator: the real edges)", out, g.real_edges(), pr);
 }
 
@@ -971,9 +1007,18 @@ void check_oracle_with_spheres(std::size_t count)
   CHECK(compared > count / 2);
 }
 
-TEST_CASE("2D oracle: identity ellipsoids give the r-SIG", "[oracle][2d]") { check_oracle_with_spheres<2>(pt::inputs(150)); }
-TEST_CASE("3D oracle: identity ellipsoids give the r-SIG", "[oracle][3d]") { check_oracle_with_spheres<3>(pt::inputs(150)); }
-TEST_CASE("5D oracle: identity ellipsoids give the r-SIG", "[oracle][5d]") { check_oracle_with_spheres<5>(pt::inputs(100)); }
+TEST_CASE("2D oracle: identity ellipsoids give the r-SIG", "[oracle][2d]")
+{
+  check_oracle_with_spheres<2>(pt::inputs(300));
+}
+TEST_CASE("3D oracle: identity ellipsoids give the r-SIG", "[oracle][3d]")
+{
+  check_oracle_with_spheres<3>(pt::inputs(300));
+}
+TEST_CASE("5D oracle: identity ellipsoids give the r-SIG", "[oracle][5d]")
+{
+  check_oracle_with_spheres<5>(pt::inputs(150));
+}
 
 // ===========================================================================
 // 1. Library == oracle: edges (closed and strict) and radii on generated inputs
@@ -987,8 +1032,9 @@ void check_library_against_oracle(std::size_t count)
     oracle_checks<D>(in, i, t, pr);
   });
   std::cout << D << "D library == oracle: " << t.cases << " (r, k, ratio) cases, closed and strict (" << t.throwing
-            << " expecting Invalid_input), up to " << t.max_sites << " sites, " << t.edges << " closed edges; " << t.ties
-            << " cases where strict differs from closed, " << t.differs_from_sig << " where the graph is not the r-SIG"
+            << " expecting Invalid_input), up to " << t.max_sites << " sites, " << t.edges << " closed edges; "
+            << t.ties << " cases where strict differs from closed, " << t.differs_from_sig
+            << " where the graph is not the r-SIG"
             << std::endl;
   CHECK(failures == 0);
   // The sweep must reach the interesting cases, or it proves little.
@@ -998,9 +1044,9 @@ void check_library_against_oracle(std::size_t count)
   CHECK(t.ties > 0);
 }
 
-TEST_CASE("2D: library == oracle (edges, radii)", "[2d][sweep]") { check_library_against_oracle<2>(pt::inputs(450)); }
-TEST_CASE("3D: library == oracle (edges, radii)", "[3d][sweep]") { check_library_against_oracle<3>(pt::inputs(450)); }
-TEST_CASE("5D: library == oracle (edges, radii)", "[5d][sweep]") { check_library_against_oracle<5>(pt::inputs(300)); }
+TEST_CASE("2D: library == oracle (edges, radii)", "[2d][sweep]") { check_library_against_oracle<2>(pt::inputs(1500)); }
+TEST_CASE("3D: library == oracle (edges, radii)", "[3d][sweep]") { check_library_against_oracle<3>(pt::inputs(1500)); }
+TEST_CASE("5D: library == oracle (edges, radii)", "[5d][sweep]") { check_library_against_oracle<5>(pt::inputs(800)); }
 
 // ===========================================================================
 // 2. minimum_axis_ratio(1): the spheres, and the r-SIG edge for edge
@@ -1029,8 +1075,9 @@ void check_ratio_one(std::size_t count)
             if (!is_identity(g.shape_of(i), D) || !(g.scale[i] == 1) ||
                 !std::all_of(g.semi_axes_of(i), g.semi_axes_of(i) + D, [&](double a) { return a == g.radius[i]; })) {
               pr.push_back(what + ": point " + std::to_string(i) + " has S " + describe_row(g.shape_of(i), D * D) +
-                           ", s " + pt::format_double(g.scale[i]) + ", semi-axes " + describe_row(g.semi_axes_of(i), D) +
-                           ": not the sphere of radius " + pt::format_double(g.radius[i]));
+                           ", s " + pt::format_double(g.scale[i]) + ", semi-axes " +
+                           describe_row(g.semi_axes_of(i), D) + ": not the sphere of radius " +
+                           pt::format_double(g.radius[i]));
               break;
             }
           if (pr.size() > 8) return;
@@ -1043,9 +1090,18 @@ void check_ratio_one(std::size_t count)
   CHECK(with_duplicates > 0);
 }
 
-TEST_CASE("2D: minimum_axis_ratio 1 gives the spheres and the r-SIG", "[2d][ratio1]") { check_ratio_one<2>(pt::inputs(400)); }
-TEST_CASE("3D: minimum_axis_ratio 1 gives the spheres and the r-SIG", "[3d][ratio1]") { check_ratio_one<3>(pt::inputs(400)); }
-TEST_CASE("5D: minimum_axis_ratio 1 gives the spheres and the r-SIG", "[5d][ratio1]") { check_ratio_one<5>(pt::inputs(300)); }
+TEST_CASE("2D: minimum_axis_ratio 1 gives the spheres and the r-SIG", "[2d][ratio1]")
+{
+  check_ratio_one<2>(pt::inputs(1000));
+}
+TEST_CASE("3D: minimum_axis_ratio 1 gives the spheres and the r-SIG", "[3d][ratio1]")
+{
+  check_ratio_one<3>(pt::inputs(1000));
+}
+TEST_CASE("5D: minimum_axis_ratio 1 gives the spheres and the r-SIG", "[5d][ratio1]")
+{
+  check_ratio_one<5>(pt::inputs(600));
+}
 
 // ===========================================================================
 // 3. Isotropic neighbourhoods give the sphere exactly
@@ -1085,7 +1141,8 @@ void check_isotropic()
         for (double ratio : {0.25, 0.125, 1.0})
           for (std::size_t r : {std::size_t(1), std::size_t(3)}) {
             const std::string what = std::string(shape == 0 ? "cross" : "cube") + " h=" + pt::format_double(h) +
-                                     (translated ? " translated" : "") + " " + describe(Shape_params{k, ratio}, r, false);
+                                     (translated ? " translated" : "") + " " +
+                                     describe(Shape_params{k, ratio}, r, false);
             guarded(
                 [&] {
                   const Graph g = esig(in, r, Shape_params{k, ratio}, false);
@@ -1093,15 +1150,14 @@ void check_isotropic()
                   if (!is_identity(g.shape_of(0), D) || !(g.scale[0] == 1))
                     pr.push_back(what + ": the centre has S " + describe_row(g.shape_of(0), D * D) + ", s " +
                                  pt::format_double(g.scale[0]) + ", expected I and 1");
-                  if (!std::all_of(g.semi_axes_of(0), g.semi_axes_of(0) + D, [&](double a) { return a == g.radius[0]; }))
+                  const double* a = g.semi_axes_of(0);
+                  if (!std::all_of(a, a + D, [&](double x) { return x == g.radius[0]; }))
                     pr.push_back(what + ": the centre's semi-axes " + describe_row(g.semi_axes_of(0), D) +
                                  " are not all r_p = " + pt::format_double(g.radius[0]));
-                  // r_p of the centre is h (r = 1) or h (r = 3: the arms and cube vertices are all at
-                  // the same distance): the radius is exact.
-                  const double expected_radius = shape == 0 ? h : h * std::sqrt(double(D));
-                  if (shape == 0 && !(g.radius[0] == expected_radius))
+                  // The 2d >= 4 arms of the cross are all at distance h: r_p = h exactly for r = 1 and 3.
+                  if (shape == 0 && !(g.radius[0] == h))
                     pr.push_back(what + ": the centre's radius " + pt::format_double(g.radius[0]) + ", expected " +
-                                 pt::format_double(expected_radius));
+                                 pt::format_double(h));
                   // And the graph is still the oracle's for the reported ellipsoids.
                   const E::Ellipsoid_oracle o(pts);
                   compare_edges(what, g.edges, o.graph(r, g.shape, g.scale, false), pr);
@@ -1140,16 +1196,44 @@ void check_shape_invariants(std::size_t count)
   std::cout << D << "D shape invariants: " << t.ellipsoids << " ellipsoids (" << t.anisotropic << " anisotropic, "
             << t.clamped << " with the shortest axis clamped to the ratio, " << t.subnormal
             << " with subnormal semi-axes); worst errors: orthonormality "
-            << t.worst_orthonormality << ", S a_j = lambda_j a_j " << t.worst_eigen << ", log volume " << t.worst_volume
+            << t.worst_orthonormality << ", spectrum of S " << t.worst_spectrum << ", S a_j = lambda_j a_j "
+            << t.worst_eigen << ", log volume " << t.worst_volume
             << ", longest semi-axis " << t.worst_longest << std::endl;
   CHECK(failures == 0);
   CHECK(t.anisotropic > t.ellipsoids / 4);
   CHECK(t.clamped > 0);
 }
 
-TEST_CASE("2D: the ellipsoids' invariants", "[2d][shape]") { check_shape_invariants<2>(pt::inputs(300)); }
-TEST_CASE("3D: the ellipsoids' invariants", "[3d][shape]") { check_shape_invariants<3>(pt::inputs(300)); }
-TEST_CASE("5D: the ellipsoids' invariants", "[5d][shape]") { check_shape_invariants<5>(pt::inputs(300)); }
+// The smallest case of the 3D failures of the sweep above: four collinear points, k = 2. The
+// covariance of every neighbourhood has rank 1 (eigenvalues 0, 0, l), so S has the double
+// eigenvalue 1 / rho^2 = 16 and the simple eigenvalue 1, which it has (to 1e-15); but the reported
+// unit directions are orthonormal only to about 7e-10 (the direction of the longest semi-axis is
+// off the null space of S - I by that angle), not to a few ulps as Ellipsoidal_influence_graph
+// documents. The edges are not affected: they are decided on S.
+TEST_CASE("3D: the axes of a collinear neighbourhood are orthonormal", "[3d][shape]")
+{
+  const pg_gen::Points<3> raw = {{30, -24, 29}, {15, -12, 11}, {20, -16, 17}, {-20, 16, -31}};
+  const Graph g = esig(to_kernel<Epick, 3>(raw), 1, Shape_params{2, 0.25}, false);
+  for (std::size_t p = 0; p < raw.size(); ++p) {
+    const std::vector<long double> mu = eigenvalues_of(g.shape_of(p), 3);
+    INFO("point " << p << ": S " << describe_row(g.shape_of(p), 9) << ", axes " << describe_row(g.axes_of(p), 9));
+    CHECK(std::fabs(mu[0] - 1) <= 1e-12L);
+    CHECK(std::fabs(mu[1] - 16) <= 16e-12L);
+    CHECK(std::fabs(mu[2] - 16) <= 16e-12L);
+    double worst = 0;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = i; j < 3; ++j) {
+        double dot = 0;
+        for (std::size_t k = 0; k < 3; ++k) dot += g.axes_of(p)[i * 3 + k] * g.axes_of(p)[j * 3 + k];
+        worst = std::max(worst, std::fabs(dot - (i == j ? 1.0 : 0.0)));
+      }
+    CHECK(worst <= 1e-12);
+  }
+}
+
+TEST_CASE("2D: the ellipsoids' invariants", "[2d][shape]") { check_shape_invariants<2>(pt::inputs(1000)); }
+TEST_CASE("3D: the ellipsoids' invariants", "[3d][shape]") { check_shape_invariants<3>(pt::inputs(1000)); }
+TEST_CASE("5D: the ellipsoids' invariants", "[5d][shape]") { check_shape_invariants<5>(pt::inputs(600)); }
 
 // ===========================================================================
 // 5. Between the balls of the shortest and the longest semi-axes; not a sub- or supergraph of the r-SIG
@@ -1176,9 +1260,18 @@ void check_bounds(std::size_t count)
   CHECK(t.excluded_pairs > 0);
 }
 
-TEST_CASE("2D: edges lie between the shortest and the longest semi-axes", "[2d][bounds]") { check_bounds<2>(pt::inputs(300)); }
-TEST_CASE("3D: edges lie between the shortest and the longest semi-axes", "[3d][bounds]") { check_bounds<3>(pt::inputs(300)); }
-TEST_CASE("5D: edges lie between the shortest and the longest semi-axes", "[5d][bounds]") { check_bounds<5>(pt::inputs(200)); }
+TEST_CASE("2D: edges lie between the shortest and the longest semi-axes", "[2d][bounds]")
+{
+  check_bounds<2>(pt::inputs(1000));
+}
+TEST_CASE("3D: edges lie between the shortest and the longest semi-axes", "[3d][bounds]")
+{
+  check_bounds<3>(pt::inputs(1000));
+}
+TEST_CASE("5D: edges lie between the shortest and the longest semi-axes", "[5d][bounds]")
+{
+  check_bounds<5>(pt::inputs(500));
+}
 
 // Neither graph contains the other (default k = 8, ratio 1/4, r = 1): an r-SIG edge whose segment
 // the two ellipsoids do not cover, and an ellipsoidal edge between two points whose spheres do not
@@ -1213,10 +1306,12 @@ void check_not_nested(const std::string& what, const pg_gen::Points<D>& raw, con
 TEST_CASE("2D: the ellipsoidal graph and the r-SIG are not nested (a counterexample by hand)", "[2d][bounds]")
 {
   // Twelve integer points, found by a search over random small-integer sets. With r = 1, k = 8 and
-  // ratio 1/4 (the defaults): the r-SIG has 0-11 and 3-8, which the ellipsoids miss (point 0's
-  // ellipsoid is flat across the segment to 11: its neighbourhood spreads along x), and the
-  // ellipsoidal graph has 0-7, whose spheres (radii 1 and sqrt 10, distance 3 sqrt 2 > 1 + sqrt 10)
-  // do not touch.
+  // ratio 1/4 (the defaults):
+  //  - 0-11: |pq| = 4 = r_0 + r_11 = 1 + 3, an r-SIG edge (a tie), but rho_0 + rho_11 = 3.52;
+  //  - 3-8: |pq| = 2.83 < r_3 + r_8 = 1 + 2, but rho_3 + rho_8 = 2.80;
+  //  - 0-7: |pq| = 3 sqrt 2 = 4.24 > r_0 + r_7 = 1 + sqrt 10 = 4.16, but rho_0 + rho_7 = 4.30.
+  // The closest call of the ellipsoid test on this input is 1% from a tie, so the example does not
+  // hinge on the last bits of the PCA.
   const pg_gen::Points<2> raw = {{5, 7}, {0, 7}, {0, 10}, {0, 9},  {10, 8}, {5, 6},
                                  {4, 11}, {8, 4}, {2, 11}, {9, 10}, {4, 12}, {5, 3}};
   Problems pr;
@@ -1228,26 +1323,17 @@ TEST_CASE("2D: the ellipsoidal graph and the r-SIG are not nested (a counterexam
   report("2D counterexample to containment:\n", pr);
 }
 
-// The same in every dimension on seeded random inputs: fixed seeds (not --pg-seed), so that the
-// counterexample is a specific input; the first of the inputs below must show both directions.
+// The same in every dimension on a specific seeded random input (a fixed seed, not --pg-seed): 30
+// uniform points in the unit square in 2D, 40 points on two sheets at distance 1 in 3D and 5D.
 template <std::size_t D>
 void check_not_nested_random()
 {
+  Engine e(1000 + D);
+  const pg_gen::Points<D> raw = D == 2 ? pg_gen::uniform_doubles<D>(e, 30) : sheets<D>(e, 40, 1.0);
   Problems pr;
-  bool found = false;
-  for (std::uint64_t seed = 1; seed <= 20 && !found; ++seed) {
-    Engine e(seed * 1000 + D);
-    const pg_gen::Points<D> raw = D == 2 ? pg_gen::uniform_doubles<D>(e, 30) : sheets<D>(e, 40, 1.0);
-    const auto pts = to_kernel<Main_kernel<D>, D>(raw);
-    const Graph g = PG::make_ellipsoidal_sphere_of_influence_graph(pts, 1);
-    const Edges sig = PG::make_r_sphere_of_influence_graph(pts, 1).edges;
-    if (difference(sig, g.edges).empty() || difference(g.edges, sig).empty()) continue;
-    found = true;
-    check_not_nested<D>(std::string(D == 2 ? "30 uniform points" : "40 points on two sheets") + " of seed " +
-                            std::to_string(seed * 1000 + D),
-                        raw, pts, pr, true);
-  }
-  CHECK(found);
+  check_not_nested<D>(std::string(D == 2 ? "30 uniform points" : "40 points on two sheets") + " of seed " +
+                          std::to_string(1000 + D),
+                      raw, to_kernel<Main_kernel<D>, D>(raw), pr, true);
   report(std::to_string(D) + "D counterexample to containment:\n", pr);
 }
 
@@ -1262,7 +1348,7 @@ TEST_CASE("5D: not nested on a seeded random input", "[5d][bounds]") { check_not
 template <std::size_t D>
 void check_pruning(std::size_t count)
 {
-  std::size_t cases = 0, with_virtual = 0;
+  std::size_t cases = 0, with_virtual = 0, bitwise_threshold = 0;
   const std::size_t failures = sweep<D>("pruning", count, [&](const auto& in, std::size_t i, Problems& pr) {
     const E::Ellipsoid_oracle o(in.points);
     const auto pts = to_kernel<Main_kernel<D>, D>(in.points);
@@ -1277,17 +1363,18 @@ void check_pruning(std::size_t count)
     for (double F : {0.0, 1.0, 1.5}) {
       ++cases;
       check_pruned(describe(s, r, strict) + " F=" + pt::format_double(F), pts, o, r, s, strict, F, unpruned,
-                   with_virtual, pr);
+                   with_virtual, bitwise_threshold, pr);
     }
   });
-  std::cout << D << "D pruning: " << cases << " cases, " << with_virtual << " with virtual edges" << std::endl;
+  std::cout << D << "D pruning: " << cases << " cases, " << with_virtual << " with virtual edges, " << bitwise_threshold
+            << " with the threshold equal bit for bit to that of the correctly rounded lengths" << std::endl;
   CHECK(failures == 0);
   CHECK(with_virtual > cases / 4);
 }
 
-TEST_CASE("2D: pruning by Q3 + F IQR, decided exactly", "[2d][prune]") { check_pruning<2>(pt::inputs(300)); }
-TEST_CASE("3D: pruning by Q3 + F IQR, decided exactly", "[3d][prune]") { check_pruning<3>(pt::inputs(300)); }
-TEST_CASE("5D: pruning by Q3 + F IQR, decided exactly", "[5d][prune]") { check_pruning<5>(pt::inputs(200)); }
+TEST_CASE("2D: pruning by Q3 + F IQR, decided exactly", "[2d][prune]") { check_pruning<2>(pt::inputs(1000)); }
+TEST_CASE("3D: pruning by Q3 + F IQR, decided exactly", "[3d][prune]") { check_pruning<3>(pt::inputs(1000)); }
+TEST_CASE("5D: pruning by Q3 + F IQR, decided exactly", "[5d][prune]") { check_pruning<5>(pt::inputs(500)); }
 
 TEST_CASE("2D: pruning by hand on a line", "[2d][prune]")
 {
@@ -1313,7 +1400,7 @@ TEST_CASE("2D: pruning by hand on a line", "[2d][prune]")
 template <std::size_t D>
 void check_same_output(std::size_t count)
 {
-  std::size_t parallel = 0, indices = 0, kernels = 0;
+  std::size_t parallel = 0, indices = 0, kernels = 0, kernel_same_ellipsoids = 0;
   const std::size_t failures = sweep<D>("same output", count, [&](const auto& in, std::size_t i, Problems& pr) {
     const std::size_t sites = O::Influence_oracle(in.points).number_of_sites();
     const auto pts = to_kernel<Main_kernel<D>, D>(in.points);
@@ -1341,6 +1428,9 @@ void check_same_output(std::size_t count)
     const Graph h = esig(other, r, s, strict);
     compare_edges(what + " second kernel vs Epick", h.edges, g.edges, pr);
     if (h.radius_witness != g.radius_witness) pr.push_back(what + ": second kernel: radius_witness differs");
+    // Not required (the documentation promises the edges), tallied: for double input both kernels
+    // map the same coordinates, so the ellipsoids are expected to be equal bit for bit.
+    kernel_same_ellipsoids += h.shape == g.shape && h.scale == g.scale;
     if (i % 3 == 0) {
       const E::Ellipsoid_oracle o(in.points);
       compare_edges(what + " second kernel vs the oracle on its ellipsoids", h.edges,
@@ -1348,15 +1438,25 @@ void check_same_output(std::size_t count)
     }
   });
   std::cout << D << "D same output: " << parallel << " inputs in parallel, " << indices << " with every index, "
-            << kernels << " with the second kernel" << std::endl;
+            << kernels << " with the second kernel (" << kernel_same_ellipsoids
+            << " of them with bitwise equal ellipsoids)" << std::endl;
   CHECK(failures == 0);
   CHECK(indices > count / 2);
   CHECK(parallel == (have_parallel ? indices : 0));
 }
 
-TEST_CASE("2D: Parallel_tag, spatial index and Epeck give the same output", "[2d][same]") { check_same_output<2>(pt::inputs(300)); }
-TEST_CASE("3D: Parallel_tag, spatial index and Epeck give the same output", "[3d][same]") { check_same_output<3>(pt::inputs(300)); }
-TEST_CASE("5D: Parallel_tag, spatial index and Epick_d<5> give the same output", "[5d][same]") { check_same_output<5>(pt::inputs(200)); }
+TEST_CASE("2D: Parallel_tag, spatial index and Epeck give the same output", "[2d][same]")
+{
+  check_same_output<2>(pt::inputs(1000));
+}
+TEST_CASE("3D: Parallel_tag, spatial index and Epeck give the same output", "[3d][same]")
+{
+  check_same_output<3>(pt::inputs(1000));
+}
+TEST_CASE("5D: Parallel_tag, spatial index and Epick_d<5> give the same output", "[5d][same]")
+{
+  check_same_output<5>(pt::inputs(500));
+}
 
 // ===========================================================================
 // 9. Coincident points
@@ -1428,9 +1528,18 @@ void check_duplicates(std::size_t count)
   CHECK(cases > 10);
 }
 
-TEST_CASE("2D: coincident points share their site's ellipsoid", "[2d][duplicates]") { check_duplicates<2>(pt::inputs(600)); }
-TEST_CASE("3D: coincident points share their site's ellipsoid", "[3d][duplicates]") { check_duplicates<3>(pt::inputs(600)); }
-TEST_CASE("5D: coincident points share their site's ellipsoid", "[5d][duplicates]") { check_duplicates<5>(pt::inputs(400)); }
+TEST_CASE("2D: coincident points share their site's ellipsoid", "[2d][duplicates]")
+{
+  check_duplicates<2>(pt::inputs(1500));
+}
+TEST_CASE("3D: coincident points share their site's ellipsoid", "[3d][duplicates]")
+{
+  check_duplicates<3>(pt::inputs(1500));
+}
+TEST_CASE("5D: coincident points share their site's ellipsoid", "[5d][duplicates]")
+{
+  check_duplicates<5>(pt::inputs(1000));
+}
 
 // ===========================================================================
 // 8. Errors
@@ -1447,7 +1556,8 @@ void check_invalid_parameters()
   const auto pts = to_kernel<K, D>(raw);
   const std::size_t n = raw.size();
   expect_invalid("r = 0", [&] { PG::make_ellipsoidal_sphere_of_influence_graph(pts, 0); }, pr);
-  expect_invalid("pca_neighbors(0)", [&] { PG::make_ellipsoidal_sphere_of_influence_graph(pts, 1, P::pca_neighbors(0)); }, pr);
+  expect_invalid("pca_neighbors(0)",
+                 [&] { PG::make_ellipsoidal_sphere_of_influence_graph(pts, 1, P::pca_neighbors(0)); }, pr);
   for (double rho : {0.0, -0.0, -0.25, 1.5, 1.0000000000000002, nan, inf})
     expect_invalid("minimum_axis_ratio " + pt::format_double(rho),
                    [&] { PG::make_ellipsoidal_sphere_of_influence_graph(pts, 1, P::minimum_axis_ratio(rho)); }, pr);
@@ -1462,8 +1572,8 @@ void check_invalid_parameters()
   CHECK_NOTHROW(PG::make_ellipsoidal_sphere_of_influence_graph(pts, 1, P::pca_neighbors(n - 1)));
   // The default k = 8 needs 9 distinct points: a set of 8 (plus duplicates) throws.
   pg_gen::Points<D> eight(raw.begin(), raw.begin() + 8);
-  expect_invalid("default k = 8 with 8 sites", [&] { PG::make_ellipsoidal_sphere_of_influence_graph(to_kernel<K, D>(eight), 1); },
-                 pr);
+  expect_invalid("default k = 8 with 8 sites",
+                 [&] { PG::make_ellipsoidal_sphere_of_influence_graph(to_kernel<K, D>(eight), 1); }, pr);
   eight.push_back(eight[3]);
   eight.push_back(eight[0]);
   expect_invalid("default k = 8 with 8 sites and 2 duplicates",
@@ -1474,8 +1584,9 @@ void check_invalid_parameters()
   for (double bad : {nan, inf, -inf}) {
     pg_gen::Points<D> b = raw;
     b[4][D - 1] = bad;
-    expect_invalid("coordinate " + pt::format_double(bad),
-                   [&] { PG::make_ellipsoidal_sphere_of_influence_graph(to_kernel<K, D>(b), 1, P::pca_neighbors(2)); }, pr);
+    expect_invalid(
+        "coordinate " + pt::format_double(bad),
+        [&] { PG::make_ellipsoidal_sphere_of_influence_graph(to_kernel<K, D>(b), 1, P::pca_neighbors(2)); }, pr);
   }
   // No points at all.
   expect_invalid("no points", [&] { PG::make_ellipsoidal_sphere_of_influence_graph(decltype(pts)(), 1); }, pr);

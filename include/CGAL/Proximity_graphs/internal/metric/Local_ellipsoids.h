@@ -75,6 +75,17 @@ public:
 private:
   std::size_t square() const { return std::size_t(d_) * std::size_t(d_); }
 
+  template <class Matrix>
+  static bool orthonormal(const Matrix& v)
+  {
+    const double tolerance = 64 * std::numeric_limits<double>::epsilon();
+    const Matrix g = v.transpose() * v;
+    for(Eigen::Index j = 0; j < g.rows(); ++j)
+      for(Eigen::Index k = 0; k < g.cols(); ++k)
+        if(!(std::abs(g(j, k) - (j == k ? 1.0 : 0.0)) <= tolerance)) return false;
+    return true;
+  }
+
   template <int D, class Neighbor>
   void set_fixed(std::size_t p, const double* x, std::size_t count, const Neighbor& neighbor)
   {
@@ -107,7 +118,10 @@ private:
     c /= m;
     // A covariance that is a multiple of the identity is isotropic: every t_i is 1 (the sphere).
     // Otherwise the eigenvectors in closed form in 2D and 3D (they need not be accurate to the
-    // last bits: the ellipsoid is defined by the S computed from them).
+    // last bits: the ellipsoid is defined by the S computed from them). The closed form loses the
+    // orthogonality of the eigenvectors of a nearly repeated eigenvalue (a collinear
+    // neighbourhood in 3D); then the iterative solver decides, so that the reported axes are
+    // orthonormal and S is the quadric of the reported semi-axes.
     Vector l = Vector::Ones(d);
     Matrix v = Matrix::Identity(d, d);
     bool isotropic = true;
@@ -115,8 +129,12 @@ private:
       for(int k = 0; k < d && isotropic; ++k) isotropic = j == k ? c(j, j) == c(0, 0) : c(j, k) == 0;
     if(!isotropic) {
       Eigen::SelfAdjointEigenSolver<Matrix> solver;
-      if constexpr(D == 2 || D == 3) solver.computeDirect(c);
-      else solver.compute(c);
+      bool solved = false;
+      if constexpr(D == 2 || D == 3) {
+        solver.computeDirect(c);
+        solved = solver.info() == Eigen::Success && orthonormal(solver.eigenvectors());
+      }
+      if(!solved) solver.compute(c);
       const Vector values = solver.eigenvalues(); // ascending
       if(solver.info() == Eigen::Success && values[d - 1] > 0 && std::isfinite(values[d - 1]) && values.allFinite()) {
         l = values;
