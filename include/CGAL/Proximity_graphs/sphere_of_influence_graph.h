@@ -117,11 +117,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class O
 OutputIterator r_sphere_of_influence_graph(const PointRange& points, std::size_t r, OutputIterator out,
                                            const NamedParameters& np = CGAL::parameters::default_values())
 {
-  const Influence_graph g = internal::r_sphere_of_influence_graph<ConcurrencyTag>(points, r, np);
-  internal::report_duplicate_groups(g.duplicate_groups, np);
-  for(std::size_t e = 0; e < g.edges.size(); ++e)
-    if(!g.is_virtual[e]) *out++ = g.edges[e];
-  return out;
+  return internal::write_real_edges(internal::r_sphere_of_influence_graph<ConcurrencyTag>(points, r, np), out, np);
 }
 
 /*!

@@ -196,6 +196,17 @@ Nearest_neighbor_lists k_nearest_neighbors(const PointRange& points, std::size_t
   return lists;
 }
 
+// What the output-iterator versions of the (ellipsoidal) r-SIG write: the duplicate groups to
+// `duplicate_groups_output`, the real edges to `out`.
+template <class NP, class OutputIterator>
+OutputIterator write_real_edges(const Influence_graph& g, OutputIterator out, const NP& np)
+{
+  report_duplicate_groups(g.duplicate_groups, np);
+  for(std::size_t e = 0; e < g.edges.size(); ++e)
+    if(!g.is_virtual[e]) *out++ = g.edges[e];
+  return out;
+}
+
 // The lists as directed pairs (i, j) of sites: i ascending, then its list in order. Only the
 // representative of a group of coincident points has pairs; its members share its list.
 inline std::vector<Edge> directed_site_edges(const Nearest_neighbor_lists& lists)
