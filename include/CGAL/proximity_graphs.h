@@ -14,6 +14,7 @@
 #include <CGAL/Proximity_graphs/Duplicates_policy.h>
 #include <CGAL/Proximity_graphs/Edge_list.h>
 #include <CGAL/Proximity_graphs/Ellipsoidal_influence_graph.h>
+#include <CGAL/Proximity_graphs/Graph_verification.h>
 #include <CGAL/Proximity_graphs/Influence_graph.h>
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 #include <CGAL/Proximity_graphs/Neighborhood.h>
@@ -48,5 +49,6 @@
 #include <CGAL/Proximity_graphs/training_set_cleaning.h>
 #include <CGAL/Proximity_graphs/training_set_editing.h>
 #include <CGAL/Proximity_graphs/unit_disk_graph.h>
+#include <CGAL/Proximity_graphs/verify_graph.h>
 
 #endif // CGAL_PROXIMITY_GRAPHS_H

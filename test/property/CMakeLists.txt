@@ -31,11 +31,13 @@ endforeach()
 
 # The radius-based graphs (r-SIG, unit disk graph, k nearest neighbours) in 2D, 3D and 5D, the
 # lune graphs and the EMST of Point_d in 4, 8 and 16 dimensions and its Delaunay graph in 4, 5 and
-# 6, and classification, editing and cleaning in 2D, 3D and 5D (CGAL's dD kernels, which the
-# library target brings Eigen for). One executable each, one CTest test per dimension.
+# 6, classification, editing and cleaning in 2D, 3D and 5D (CGAL's dD kernels, which the
+# library target brings Eigen for), and verify_graph() in 2D and 3D. One executable each, one
+# CTest test per dimension.
 foreach(spec "test_influence_graphs;influence;2 3 5" "test_properties_dd;dd;4 5 6 8 16"
              "test_classification;classification;2 3 5"
-             "test_ellipsoidal_influence;ellipsoidal;2 3 5")
+             "test_ellipsoidal_influence;ellipsoidal;2 3 5"
+             "test_verify;verify;2 3")
   list(GET spec 0 name)
   list(GET spec 1 label)
   list(GET spec 2 dims)

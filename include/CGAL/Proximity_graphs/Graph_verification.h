@@ -1,0 +1,106 @@
+// Copyright (c) 2026 The Proximity_graphs project.
+// This file is part of Proximity_graphs; you can redistribute it and/or modify it under the terms of
+// the GNU General Public License as published by the Free Software Foundation, either version 3 of the
+// License, or (at your option) any later version.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_PROXIMITY_GRAPHS_GRAPH_VERIFICATION_H
+#define CGAL_PROXIMITY_GRAPHS_GRAPH_VERIFICATION_H
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Proximity_graphs {
+
+/*!
+\ingroup PkgProximityGraphsRef
+How a candidate edge list differs from the true graph, for one edge (`verify_graph()`).
+*/
+enum class Edge_verdict
+{
+  missing,   ///< in the true graph, not in the candidate
+  extra,     ///< in the candidate, not in the true graph
+  repeated,  ///< listed more than once by the candidate (reported once, after its first occurrence)
+  misranked  ///< neighbour lists: in the candidate's list at another position than in the true list
+};
+
+/*!
+\ingroup PkgProximityGraphsRef
+Why an edge is missing or extra: the certificate that `Edge_report` carries (manual, section
+"Verifying Other Implementations").
+*/
+enum class Edge_reason
+{
+  in_graph,          ///< missing: the edge is in the true graph (lune graphs: no site lies in its neighbourhood)
+  site_inside,       ///< Gabriel, β, RNG: `witnesses[0]` lies strictly inside the ball or lune
+  site_on_boundary,  ///< the same with the closed policy: `witnesses[0]` lies on its boundary (and no site inside)
+  not_delaunay,      ///< Delaunay: the convex combination `weights` of the lifted `witnesses` lies below the
+                     ///< lifted segment at the point `segment_parameter` of the segment from `i` to `j`
+  beyond_radii,      ///< (ellipsoidal) r-SIG: `length` exceeds (strict: is not below) `radius_i + radius_j`
+  beyond_radius,     ///< unit disk graph: `length` exceeds (strict: is not below) `radius_i`, the radius R
+  virtual_edge,      ///< pruned r-SIG: the edge is a virtual edge (`length` at least `radius_i`, the threshold)
+  not_nearest,       ///< neighbour lists: `j` is not among the k sites of `i` (its rank is `true_rank`; `witnesses`
+                     ///< are the sites of the true list ranked before it)
+  duplicate_point,   ///< `i` or `j` is a point coincident with the lower index `witnesses[0]`, which stands for it
+  heavier_edge,      ///< spanning tree: the candidate tree is not minimal; `witnesses` is the lighter edge of the
+                     ///< true tree whose cycle in the candidate contains `i j`
+  closes_cycle       ///< spanning tree: `i j` closes a cycle of the candidate's earlier edges (in the order given)
+};
+
+/*!
+\ingroup PkgProximityGraphsRef
+One difference between a candidate edge list and the true graph, with its certificate. Indices
+are input indices; for undirected graphs `i < j`.
+*/
+struct Edge_report
+{
+  /// missing, extra, repeated or misranked
+  Edge_verdict verdict = Edge_verdict::missing;
+  /// the certificate's kind
+  Edge_reason reason = Edge_reason::in_graph;
+  /// the edge (for neighbour lists: `j` in the list of `i`)
+  std::size_t i = 0, j = 0;
+  /// the sites of the certificate (see `Edge_reason`)
+  std::vector<std::size_t> witnesses;
+  /// `not_delaunay`: the exact weights of `witnesses`, as fractions `"p/q"` (or integers), summing to 1
+  std::vector<std::string> weights;
+  /// `not_delaunay`: the parameter t of the point (1 - t) i + t j of the segment, a fraction `"p/q"` in (0, 1)
+  std::string segment_parameter;
+  /// the length of the edge, and the radii or bounds it is compared with (doubles nearest to the exact values)
+  double length = std::numeric_limits<double>::quiet_NaN();
+  double radius_i = std::numeric_limits<double>::quiet_NaN();
+  double radius_j = std::numeric_limits<double>::quiet_NaN();
+  /// neighbour lists: the position (1-based) of `j` in the candidate's list of `i` (0: not in it) and in the
+  /// true order of all sites by distance from `i` (0: not computed)
+  std::size_t rank = 0, true_rank = 0;
+  /// undirected k-nearest-neighbour graphs: the rank of `i` in the order of all sites by distance from `j`
+  /// (`true_rank` is that of `j` from `i`)
+  std::size_t reverse_rank = 0;
+};
+
+/*!
+\ingroup PkgProximityGraphsRef
+What `verify_graph()` found, in numbers.
+*/
+struct Verification_summary
+{
+  /// the edges of the candidate as given (repetitions included), and of the true graph
+  std::size_t candidate_edges = 0, true_edges = 0;
+  /// the reports of each verdict
+  std::size_t missing = 0, extra = 0, repeated = 0, misranked = 0;
+  /// whether the candidate is the true graph; for the Delaunay triangulation: no edge outside the
+  /// Delaunay graph and none missing of those in every Delaunay triangulation; for the spanning tree:
+  /// a spanning tree of minimum length
+  bool equal = true;
+  /// the spanning tree: the number of connected components of the candidate on the sites (1 when it spans)
+  std::size_t components = 0;
+};
+
+} // namespace Proximity_graphs
+} // namespace CGAL
+
+#endif // CGAL_PROXIMITY_GRAPHS_GRAPH_VERIFICATION_H
