@@ -22,6 +22,7 @@
 
 #include "property_test_support.h"
 
+#include "generators/influence_families.h"
 #include "generators/point_generators.h"
 #include "oracle/ellipsoid_oracle.h"
 #include "oracle/influence_oracle.h"
@@ -181,29 +182,12 @@ bool enough_sites(std::size_t sites, std::size_t r, std::size_t k) { return site
 // ---------------------------------------------------------------------------
 
 using pg_gen::Engine;
+using pg_gen::Family;
 using pg_gen::small_size;
-
-template <std::size_t D>
-using Family = std::pair<const char*, std::function<pg_gen::Points<D>(Engine&)>>;
 
 // 2^664 is about 1.2e200: squared distances of such coordinates overflow doubles (and those of
 // 2^-664 underflow), which the library's frame must absorb.
 constexpr int exponent_1e200 = 664;
-
-// `inside` of the n points in a cube of side 1e-6 inside the unit box, the others spread over it.
-template <std::size_t D>
-pg_gen::Points<D> clustered(Engine& e, std::size_t n, std::size_t inside)
-{
-  pg_gen::Points<D> p = pg_gen::uniform_doubles<D>(e, n - inside, 0.0, 1.0);
-  const auto corner = pg_gen::uniform_doubles<D>(e, 1, 0.2, 0.8)[0];
-  for (std::size_t k = 0; k < inside; ++k) {
-    pg_gen::Point<D> q;
-    for (std::size_t c = 0; c < D; ++c) q[c] = corner[c] + pg_gen::random_real(e, 0.0, 1e-6);
-    p.push_back(q);
-  }
-  pg_gen::shuffle(e, p);
-  return p;
-}
 
 // Two parallel sheets (lines in 2D, planes in 3D, 4-flats in 5D) at distance `gap`, points spread
 // over [0,10] along the sheets with a little noise across: the input the ellipsoids are made for
@@ -227,57 +211,28 @@ template <std::size_t D>
 std::vector<Family<D>> larger_families()
 {
   using namespace pg_gen;
-  const std::size_t side = D == 2 ? 7 : 4; // 49 or 64 lattice points
-  auto grid_subset = [side](Engine& e) { return random_subset(e, integer_grid<D>(side), small_size(e, 10, 40)); };
   std::vector<Family<D>> f;
-  f.emplace_back("uniform-many", [](Engine& e) { return uniform_doubles<D>(e, small_size(e, 10, 40)); });
-  f.emplace_back("grid-large", grid_subset);
-  f.emplace_back("full-box", [](Engine& e) {
-    Points<D> p;
-    if constexpr (D == 2) p = integer_box<2>({small_size(e, 2, 6), small_size(e, 3, 6)});
-    else p = integer_box<3>({small_size(e, 2, 3), small_size(e, 2, 4), small_size(e, 2, 4)});
-    shuffle(e, p);
-    return p;
-  });
+  f.push_back(uniform_family<D>("uniform-many", 10, 40));
+  f.push_back(grid_large_family<D>(10));
+  f.push_back(full_box_family<D>());
   f.emplace_back("sheets", [](Engine& e) { return sheets<D>(e, small_size(e, 12, 40), random_real(e, 0.3, 1.5)); });
-  f.emplace_back("duplicates-heavy", [grid_subset](Engine& e) {
+  f.emplace_back("duplicates-heavy", [](Engine& e) {
     // Many copies: groups of up to about six points, a third of the points or more.
-    Points<D> base = coin(e) ? uniform_doubles<D>(e, small_size(e, 6, 20)) : grid_subset(e);
+    Points<D> base = coin(e) ? uniform_doubles<D>(e, small_size(e, 6, 20)) : grid_subset<D>(e, 10);
     return with_duplicates(e, base, small_size(e, base.size() / 2, base.size() + 4));
   });
-  f.emplace_back("scaled-1e200", [grid_subset](Engine& e) {
-    return scaled<D>(coin(e) ? grid_subset(e) : uniform_doubles<D>(e, small_size(e, 10, 30)), exponent_1e200);
+  f.emplace_back("scaled-1e200", [](Engine& e) {
+    return scaled<D>(coin(e) ? grid_subset<D>(e, 10) : uniform_doubles<D>(e, small_size(e, 10, 30)), exponent_1e200);
   });
-  f.emplace_back("scaled-1e-200", [grid_subset](Engine& e) {
-    return scaled<D>(coin(e) ? grid_subset(e) : uniform_doubles<D>(e, small_size(e, 10, 30)), -exponent_1e200);
+  f.emplace_back("scaled-1e-200", [](Engine& e) {
+    return scaled<D>(coin(e) ? grid_subset<D>(e, 10) : uniform_doubles<D>(e, small_size(e, 10, 30)), -exponent_1e200);
   });
-  f.emplace_back("grid-ulp", [grid_subset](Engine& e) {
-    Points<D> p = grid_subset(e);
-    if (coin(e)) p = scaled<D>(p, coin(e) ? exponent_1e200 : -exponent_1e200);
-    return ulp_perturbed<D>(e, p, 0.3);
-  });
-  f.emplace_back("cospherical-large", [](Engine& e) {
-    if constexpr (D == 2) {
-      Points<2> p = random_subset(e, circle_lattice_points(coin(e) ? 65 : 325), small_size(e, 9, 30));
-      for (std::size_t k = 0, m = small_size(e, 0, 4); k < m; ++k) p.push_back(random_integer_point<2>(e, -70, 70));
-      shuffle(e, p);
-      return p;
-    } else {
-      Points<3> p = random_subset(e, sphere_lattice_points(coin(e) ? 3 : 9), small_size(e, 9, 30));
-      for (std::size_t k = 0, m = small_size(e, 0, 4); k < m; ++k) p.push_back(random_integer_point<3>(e, -10, 10));
-      shuffle(e, p);
-      return p;
-    }
-  });
-  f.emplace_back("collinear-large", [](Engine& e) { return collinear<D>(e, small_size(e, 9, 25)); });
-  f.emplace_back("clustered", [](Engine& e) {
-    const std::size_t n = small_size(e, 10, 40);
-    return clustered<D>(e, n, n / 2);
-  });
+  f.push_back(grid_ulp_family<D>(10, exponent_1e200, 0.3));
+  f.push_back(cospherical_large_family<D>());
+  f.push_back(collinear_family<D>("collinear-large", 9, 25));
+  f.push_back(clustered_family<D>(10));
   if constexpr (D == 3) {
-    f.emplace_back("coplanar-large", [](Engine& e) {
-      return embed_in_plane(e, random_subset(e, integer_grid<2>(6), small_size(e, 9, 36)), coin(e));
-    });
+    f.push_back(coplanar_large_family());
     f.emplace_back("coplanar-circle-large", [](Engine& e) {
       return embed_in_plane(e, random_subset(e, circle_lattice_points(65), small_size(e, 9, 24)), true);
     });
@@ -290,53 +245,15 @@ std::vector<Family<D>> larger_families()
 inline std::vector<Family<5>> families_5()
 {
   using namespace pg_gen;
-  auto lattice = [](Engine& e) { return random_subset(e, integer_grid<5>(3), small_size(e, 3, 40)); };
-  // All points of {-1,0,1}^5 with squared norm 2 (40 points): co-spherical about the origin.
-  auto norm2_shell = [] {
-    Points<5> p;
-    for (const auto& q : integer_grid<5>(3)) {
-      Point<5> c;
-      double s = 0;
-      for (std::size_t k = 0; k < 5; ++k) c[k] = q[k] - 1, s += c[k] * c[k];
-      if (s == 2) p.push_back(c);
-    }
-    return p;
-  }();
-  std::vector<Family<5>> f;
-  f.emplace_back("lattice", lattice);
-  f.emplace_back("hypercube-vertices", [](Engine& e) {
-    return random_subset(e, integer_grid<5>(2), small_size(e, 3, 32));
-  });
-  f.emplace_back("cross-polytope", [](Engine& e) {
-    Points<5> p;
-    for (std::size_t k = 0; k < 5; ++k)
-      for (double s : {-1.0, 1.0}) {
-        Point<5> q{};
-        q[k] = s;
-        p.push_back(q);
-      }
-    if (coin(e)) p.push_back(Point<5>{});
-    return random_subset(e, p, small_size(e, 3, 11));
-  });
-  f.emplace_back("cospherical-shell", [norm2_shell](Engine& e) {
-    Points<5> p = random_subset(e, norm2_shell, small_size(e, 4, 40));
-    if (coin(e)) p.push_back(Point<5>{});
-    shuffle(e, p);
-    return p;
-  });
-  f.emplace_back("small-integers", [](Engine& e) {
-    Points<5> p;
-    for (std::size_t k = 0, n = small_size(e, 3, 40); k < n; ++k) p.push_back(random_integer_point<5>(e, 0, 2));
-    return p;
-  });
-  f.emplace_back("duplicated-rows", [lattice](Engine& e) {
-    Points<5> base = coin(e) ? uniform_doubles<5>(e, small_size(e, 4, 20)) : lattice(e);
+  std::vector<Family<5>> f = common_families_5("cospherical-shell");
+  f.emplace_back("duplicated-rows", [](Engine& e) {
+    Points<5> base = coin(e) ? uniform_doubles<5>(e, small_size(e, 4, 20)) : lattice_5(e);
     return with_duplicates(e, base, small_size(e, 2, base.size() + 2));
   });
-  f.emplace_back("uniform", [](Engine& e) { return uniform_doubles<5>(e, small_size(e, 3, 40)); });
-  f.emplace_back("uniform-few", [](Engine& e) { return uniform_doubles<5>(e, small_size(e, 0, 6)); });
-  f.emplace_back("all-equal", [](Engine& e) { return Points<5>(small_size(e, 2, 5), uniform_doubles<5>(e, 1)[0]); });
-  f.emplace_back("collinear", [](Engine& e) { return collinear<5>(e, small_size(e, 2, 20)); });
+  f.push_back(uniform_family<5>("uniform", 3, 40));
+  f.push_back(uniform_family<5>("uniform-few", 0, 6));
+  f.push_back(all_equal_family());
+  f.push_back(collinear_family<5>("collinear", 2, 20));
   f.emplace_back("planar-in-5d", [](Engine& e) {
     // A 2D integer grid embedded by two integer vectors: points in a 2-flat, many ties.
     Point<5> u, v;
@@ -355,20 +272,13 @@ inline std::vector<Family<5>> families_5()
     return p;
   });
   f.emplace_back("sheets", [](Engine& e) { return sheets<5>(e, small_size(e, 12, 40), random_real(e, 0.5, 3.0)); });
-  f.emplace_back("huge-or-tiny", [lattice](Engine& e) { return scaled<5>(lattice(e), coin(e) ? 400 : -400); });
-  f.emplace_back("scaled-1e200", [lattice](Engine& e) {
-    return scaled<5>(coin(e) ? lattice(e) : uniform_doubles<5>(e, small_size(e, 5, 30)),
+  f.push_back(huge_or_tiny_family());
+  f.emplace_back("scaled-1e200", [](Engine& e) {
+    return scaled<5>(coin(e) ? lattice_5(e) : uniform_doubles<5>(e, small_size(e, 5, 30)),
                      coin(e) ? exponent_1e200 : -exponent_1e200);
   });
-  f.emplace_back("lattice-ulp", [lattice](Engine& e) {
-    Points<5> p = lattice(e);
-    if (coin(e)) p = scaled<5>(p, coin(e) ? exponent_1e200 : -exponent_1e200);
-    return ulp_perturbed<5>(e, p, 0.2);
-  });
-  f.emplace_back("clustered", [](Engine& e) {
-    const std::size_t n = small_size(e, 8, 40);
-    return clustered<5>(e, n, n / 2);
-  });
+  f.push_back(lattice_ulp_family(exponent_1e200));
+  f.push_back(clustered_family<5>(8));
   return f;
 }
 
@@ -379,22 +289,8 @@ inline std::vector<Family<5>> families_5()
 template <std::size_t D>
 pg_gen::Named_points<D> esig_input(std::uint64_t seed, std::size_t index)
 {
-  if constexpr (D == 2 || D == 3) {
-    if (index % 3 != 2) return pg_gen::generate<D>(seed, index);
-    static const auto fam = larger_families<D>();
-    const auto& f = fam[(index / 3) % fam.size()];
-    std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(index), std::uint32_t(0xe551),
-                      std::uint32_t(D)};
-    Engine e(seq);
-    return {f.first, f.second(e)};
-  } else {
-    static const auto fam = families_5();
-    const auto& f = fam[index % fam.size()];
-    std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(index), std::uint32_t(0xe55d),
-                      std::uint32_t(D)};
-    Engine e(seq);
-    return {f.first, f.second(e)};
-  }
+  static const auto fam = [] { if constexpr (D == 5) return families_5(); else return larger_families<D>(); }();
+  return pg_gen::sweep_input<D>(fam, D == 5 ? 0xe55d : 0xe551, seed, index);
 }
 
 // ---------------------------------------------------------------------------

@@ -15,6 +15,7 @@
 
 #include "property_test_support.h"
 
+#include "generators/influence_families.h"
 #include "generators/point_generators.h"
 #include "generators/rational_generators.h"
 #include "oracle/influence_oracle.h"
@@ -149,27 +150,21 @@ using Other_kernel = std::conditional_t<(D <= 3), Epeck, Kdyn>;
 // Inputs
 // ---------------------------------------------------------------------------
 
+using pg_gen::clustered;
 using pg_gen::Engine;
+using pg_gen::Family;
 using pg_gen::small_size;
 
+// Most of the n points (all but n/8, at least 2 outside) in a cube of side 1e-6, so that
+// most edges are inside the cluster and the quartiles of the edge lengths are cluster
+// lengths, 1e-6 of the bounding box or less.
 template <std::size_t D>
-using Family = std::pair<const char*, std::function<pg_gen::Points<D>(Engine&)>>;
-
-// `inside` of the n points in a cube of side 1e-6 inside the unit box (default: half),
-// the others spread over the box.
-template <std::size_t D>
-pg_gen::Points<D> clustered(Engine& e, std::size_t n, std::size_t inside = std::size_t(-1))
+Family<D> mostly_clustered_family()
 {
-  if (inside > n) inside = n / 2;
-  pg_gen::Points<D> p = pg_gen::uniform_doubles<D>(e, n - inside, 0.0, 1.0);
-  const auto corner = pg_gen::uniform_doubles<D>(e, 1, 0.2, 0.8)[0];
-  for (std::size_t k = 0; k < inside; ++k) {
-    pg_gen::Point<D> q;
-    for (std::size_t c = 0; c < D; ++c) q[c] = corner[c] + pg_gen::random_real(e, 0.0, 1e-6);
-    p.push_back(q);
-  }
-  pg_gen::shuffle(e, p);
-  return p;
+  return {"mostly-clustered", [](Engine& e) {
+            const std::size_t n = small_size(e, 8, 40);
+            return clustered<D>(e, n, n - std::max<std::size_t>(2, n / 8));
+          }};
 }
 
 // Larger inputs (up to 40 points) for 2D and 3D, so that r = 8 and k = 8 have
@@ -178,60 +173,21 @@ template <std::size_t D>
 std::vector<Family<D>> larger_families()
 {
   using namespace pg_gen;
-  const std::size_t side = D == 2 ? 7 : 4; // 49 or 64 lattice points
-  auto grid_subset = [side](Engine& e) { return random_subset(e, integer_grid<D>(side), small_size(e, 12, 40)); };
   std::vector<Family<D>> f;
-  f.emplace_back("grid-large", grid_subset);
-  f.emplace_back("full-box", [](Engine& e) {
-    Points<D> p;
-    if constexpr (D == 2) p = integer_box<2>({small_size(e, 2, 6), small_size(e, 3, 6)});
-    else p = integer_box<3>({small_size(e, 2, 3), small_size(e, 2, 4), small_size(e, 2, 4)});
-    shuffle(e, p);
-    return p;
+  f.push_back(grid_large_family<D>(12));
+  f.push_back(full_box_family<D>());
+  f.push_back(uniform_family<D>("uniform-many", 10, 40));
+  f.push_back(small_integers_family<D>("small-integers-dense", 10, 40, 4));
+  f.emplace_back("grid-huge-or-tiny", [](Engine& e) { return scaled<D>(grid_subset<D>(e, 12), coin(e) ? 400 : -400); });
+  f.push_back(grid_ulp_family<D>(12, 400, 0.2));
+  f.push_back(clustered_family<D>(8));
+  f.push_back(mostly_clustered_family<D>());
+  f.emplace_back("duplicates-large", [](Engine& e) {
+    return with_duplicates(e, grid_subset<D>(e, 12), small_size(e, 2, 10));
   });
-  f.emplace_back("uniform-many", [](Engine& e) { return uniform_doubles<D>(e, small_size(e, 10, 40)); });
-  f.emplace_back("small-integers-dense", [](Engine& e) {
-    Points<D> p;
-    for (std::size_t k = 0, n = small_size(e, 10, 40); k < n; ++k) p.push_back(random_integer_point<D>(e, 0, 4));
-    return p;
-  });
-  f.emplace_back("grid-huge-or-tiny", [grid_subset](Engine& e) {
-    return scaled<D>(grid_subset(e), coin(e) ? 400 : -400);
-  });
-  f.emplace_back("grid-ulp", [grid_subset](Engine& e) {
-    Points<D> p = grid_subset(e);
-    if (coin(e)) p = scaled<D>(p, coin(e) ? 400 : -400);
-    return ulp_perturbed<D>(e, p, 0.2);
-  });
-  f.emplace_back("clustered", [](Engine& e) { return clustered<D>(e, small_size(e, 8, 40)); });
-  f.emplace_back("mostly-clustered", [](Engine& e) {
-    // Most edges inside the cluster, so that the quartiles of the edge lengths are
-    // cluster lengths, 1e-6 of the bounding box or less.
-    const std::size_t n = small_size(e, 8, 40);
-    return clustered<D>(e, n, n - std::max<std::size_t>(2, n / 8));
-  });
-  f.emplace_back("duplicates-large", [grid_subset](Engine& e) {
-    return with_duplicates(e, grid_subset(e), small_size(e, 2, 10));
-  });
-  f.emplace_back("collinear-large", [](Engine& e) { return collinear<D>(e, small_size(e, 9, 25)); });
-  f.emplace_back("cospherical-large", [](Engine& e) {
-    if constexpr (D == 2) {
-      Points<2> p = random_subset(e, circle_lattice_points(coin(e) ? 65 : 325), small_size(e, 9, 30));
-      for (std::size_t k = 0, m = small_size(e, 0, 4); k < m; ++k) p.push_back(random_integer_point<2>(e, -70, 70));
-      shuffle(e, p);
-      return p;
-    } else {
-      Points<3> p = random_subset(e, sphere_lattice_points(coin(e) ? 3 : 9), small_size(e, 9, 30));
-      for (std::size_t k = 0, m = small_size(e, 0, 4); k < m; ++k) p.push_back(random_integer_point<3>(e, -10, 10));
-      shuffle(e, p);
-      return p;
-    }
-  });
-  if constexpr (D == 3) {
-    f.emplace_back("coplanar-large", [](Engine& e) {
-      return embed_in_plane(e, random_subset(e, integer_grid<2>(6), small_size(e, 9, 36)), coin(e));
-    });
-  }
+  f.push_back(collinear_family<D>("collinear-large", 9, 25));
+  f.push_back(cospherical_large_family<D>());
+  if constexpr (D == 3) f.push_back(coplanar_large_family());
   return f;
 }
 
@@ -240,65 +196,19 @@ std::vector<Family<D>> larger_families()
 inline std::vector<Family<5>> families_5()
 {
   using namespace pg_gen;
-  auto lattice = [](Engine& e) { return random_subset(e, integer_grid<5>(3), small_size(e, 3, 40)); };
-  // All points of {-1,0,1}^5 with squared norm 2 (40 points): all of them at the
-  // same distance from the origin, and pairwise squared distances in {2, 4, 6, 8}.
-  auto norm2_shell = [] {
-    Points<5> p;
-    for (const auto& q : integer_grid<5>(3)) {
-      Point<5> c;
-      double s = 0;
-      for (std::size_t k = 0; k < 5; ++k) c[k] = q[k] - 1, s += c[k] * c[k];
-      if (s == 2) p.push_back(c);
-    }
-    return p;
-  }();
-  std::vector<Family<5>> f;
-  f.emplace_back("lattice", lattice);
-  f.emplace_back("hypercube-vertices", [](Engine& e) {
-    return random_subset(e, integer_grid<5>(2), small_size(e, 3, 32));
-  });
-  f.emplace_back("cross-polytope", [](Engine& e) {
-    Points<5> p;
-    for (std::size_t k = 0; k < 5; ++k)
-      for (double s : {-1.0, 1.0}) {
-        Point<5> q{};
-        q[k] = s;
-        p.push_back(q);
-      }
-    if (coin(e)) p.push_back(Point<5>{});
-    return random_subset(e, p, small_size(e, 3, 11));
-  });
-  f.emplace_back("equal-norm-shell", [norm2_shell](Engine& e) {
-    Points<5> p = random_subset(e, norm2_shell, small_size(e, 4, 40));
-    if (coin(e)) p.push_back(Point<5>{});
-    shuffle(e, p);
-    return p;
-  });
-  f.emplace_back("small-integers", [](Engine& e) {
-    Points<5> p;
-    for (std::size_t k = 0, n = small_size(e, 3, 40); k < n; ++k) p.push_back(random_integer_point<5>(e, 0, 2));
-    return p;
-  });
-  f.emplace_back("duplicated-rows", [lattice](Engine& e) {
-    Points<5> base = coin(e) ? uniform_doubles<5>(e, small_size(e, 2, 20)) : lattice(e);
+  std::vector<Family<5>> f = common_families_5("equal-norm-shell");
+  f.emplace_back("duplicated-rows", [](Engine& e) {
+    Points<5> base = coin(e) ? uniform_doubles<5>(e, small_size(e, 2, 20)) : lattice_5(e);
     return with_duplicates(e, base, small_size(e, 1, 8));
   });
-  f.emplace_back("uniform", [](Engine& e) { return uniform_doubles<5>(e, small_size(e, 3, 40)); });
-  f.emplace_back("uniform-few", [](Engine& e) { return uniform_doubles<5>(e, small_size(e, 0, 5)); });
-  f.emplace_back("all-equal", [](Engine& e) { return Points<5>(small_size(e, 2, 5), uniform_doubles<5>(e, 1)[0]); });
-  f.emplace_back("collinear", [](Engine& e) { return collinear<5>(e, small_size(e, 2, 20)); });
-  f.emplace_back("huge-or-tiny", [lattice](Engine& e) { return scaled<5>(lattice(e), coin(e) ? 400 : -400); });
-  f.emplace_back("lattice-ulp", [lattice](Engine& e) {
-    Points<5> p = lattice(e);
-    if (coin(e)) p = scaled<5>(p, coin(e) ? 400 : -400);
-    return ulp_perturbed<5>(e, p, 0.2);
-  });
-  f.emplace_back("clustered", [](Engine& e) { return clustered<5>(e, small_size(e, 8, 40)); });
-  f.emplace_back("mostly-clustered", [](Engine& e) {
-    const std::size_t n = small_size(e, 8, 40);
-    return clustered<5>(e, n, n - std::max<std::size_t>(2, n / 8));
-  });
+  f.push_back(uniform_family<5>("uniform", 3, 40));
+  f.push_back(uniform_family<5>("uniform-few", 0, 5));
+  f.push_back(all_equal_family());
+  f.push_back(collinear_family<5>("collinear", 2, 20));
+  f.push_back(huge_or_tiny_family());
+  f.push_back(lattice_ulp_family(400));
+  f.push_back(clustered_family<5>(8));
+  f.push_back(mostly_clustered_family<5>());
   f.emplace_back("planar-in-5d", [](Engine& e) {
     // A 2D integer grid embedded by two integer vectors: many ties, rank 2.
     Point<5> u = random_integer_point<5>(e, -2, 2), v = random_integer_point<5>(e, -2, 2);
@@ -319,22 +229,8 @@ inline std::vector<Family<5>> families_5()
 template <std::size_t D>
 pg_gen::Named_points<D> influence_input(std::uint64_t seed, std::size_t index)
 {
-  if constexpr (D == 2 || D == 3) {
-    if (index % 3 != 2) return pg_gen::generate<D>(seed, index);
-    static const auto fam = larger_families<D>();
-    const auto& f = fam[(index / 3) % fam.size()];
-    std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(index), std::uint32_t(0x1a7e),
-                      std::uint32_t(D)};
-    Engine e(seq);
-    return {f.first, f.second(e)};
-  } else {
-    static const auto fam = families_5();
-    const auto& f = fam[index % fam.size()];
-    std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(index), std::uint32_t(0x5d),
-                      std::uint32_t(D)};
-    Engine e(seq);
-    return {f.first, f.second(e)};
-  }
+  static const auto fam = [] { if constexpr (D == 5) return families_5(); else return larger_families<D>(); }();
+  return pg_gen::sweep_input<D>(fam, D == 5 ? 0x5d : 0x1a7e, seed, index);
 }
 
 // Subnormal coordinates: integer points times 2^-1074 (so the coordinates and their
