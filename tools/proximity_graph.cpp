@@ -8,6 +8,7 @@
 // proximity_graph: the proximity graphs of a point set, and the commands built on them.
 //
 //   proximity_graph GRAPH [options] INPUT                 (commands/graph_commands.cpp)
+//   proximity_graph verify GRAPH [options] POINTS EDGES   (commands/verify_command.cpp)
 //   proximity_graph edit|clean|classify [options] TRAIN [QUERY]   (commands/classification_commands.cpp)
 //   proximity_graph evaluate|project|intersect|mesh [options] CLOUD [QUERIES]   (commands/surface_commands.cpp)
 //
@@ -20,6 +21,7 @@
 #include "commands/classification_commands.h"
 #include "commands/graph_commands.h"
 #include "commands/surface_commands.h"
+#include "commands/verify_command.h"
 #include "output_file.h"
 
 #include <CGAL/Proximity_graphs/Invalid_input.h>
@@ -50,17 +52,20 @@ std::string overview()
          "cleaning training sets, and the surface of a point cloud. COMMAND is a graph or\n"
          "one of the other commands below.\n"
          "\n" +
-         graph_commands_overview() + "\n" + classification_commands_overview() + "\n" + surface_commands_overview() +
+         graph_commands_overview() + "\n" + verify_command_overview() + "\n" + classification_commands_overview() + "\n" +
+         surface_commands_overview() +
          "\n"
          "Every command takes -q, --quiet (no notes or progress on stderr) and -h, --help.\n"
-         "Exit status: 0 on success, 2 on error. Errors are reported on stderr as\n"
-         "'INPUT:LINE: message', or 'proximity_graph: message' when no line applies.\n"
+         "Exit status: 0 on success (verify: 1 when the edges differ), 2 on error.\n"
+         "Errors are reported on stderr as 'INPUT:LINE: message', or 'proximity_graph:\n"
+         "message' when no line applies.\n"
          "\n"
          "Examples:\n"
          "  proximity_graph gabriel points.txt\n"
          "  proximity_graph beta --beta 1.5 --closed -o skeleton.svg points.txt\n"
          "  proximity_graph rsig --r 2 --prune 1 -o influence.json points.txt\n"
          "  proximity_graph knn --k 5 --mutual points_5d.txt\n"
+         "  proximity_graph verify gabriel points.txt their_edges.txt\n"
          "  proximity_graph clean --graph gabriel --rounds all train.csv\n"
          "  proximity_graph mesh cloud.xyz -o surface.off\n";
 }
@@ -69,6 +74,7 @@ std::string overview()
 std::string help_of(std::string_view command)
 {
   if(is_graph_command(command)) return graph_command_help(command);
+  if(is_verify_command(command)) return verify_command_help();
   if(is_classification_command(command)) return classification_command_help(command);
   if(is_surface_command(command)) return surface_command_help(command);
   return overview();
@@ -83,6 +89,7 @@ int main_impl(int argc, char** argv)
   if(std::none_of(argv + 1, argv + argc, is_help)) {
     if(is_classification_command(command)) return run_classification_command(argc, argv);
     if(is_surface_command(command)) return run_surface_command(argc, argv);
+    if(is_verify_command(command)) return run_verify_command(argc, argv);
   }
   // The first --help, -h or --version before "--" wins over any other problem on the command line.
   for(int i = 1; i < argc && std::string_view(argv[i]) != "--"; ++i) {

@@ -28,6 +28,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -168,7 +169,7 @@ bool in_every_triangulation(const pg_oracle::Rational_points<D>& pts, const std:
 
 struct Tally {
   std::size_t inputs = 0, verified = 0, equal_runs = 0, reports = 0, witnesses = 0, delaunay_certificates = 0,
-              triangulation_checks = 0, triangulation_reported = 0, knn_ranks = 0, trees = 0;
+              triangulation_checks = 0, triangulation_reported = 0, knn_ranks = 0, trees = 0, exchanges = 0;
 };
 
 using Problems = std::vector<std::string>;
@@ -534,19 +535,38 @@ private:
     Edges other = cut;
     other.push_back(longest);
     reports = verify(c, other, s);
-    const bool heavier = longest != removed;
-    if (heavier) {
-      // One report: an edge f of the candidate on its path between the ends of the removed edge
-      // (the reconnecting edge, or a longer one beside it), longer than the removed edge.
-      if (reports.size() != 1 || reports[0].reason != PG::Edge_reason::heavier_edge ||
-          reports[0].witnesses != std::vector<std::size_t>{removed.first, removed.second})
+    const Q removed2 = pg_oracle::squared_distance(q_[removed.first], q_[removed.second]);
+    const auto in_tree = [&](std::size_t a, std::size_t b) {
+      return std::find(tree.begin(), tree.end(), Edge{std::min(a, b), std::max(a, b)}) != tree.end();
+    };
+    // An edge in no minimum tree must be longer than its witness, an edge of the true tree.
+    const auto check_no_tree = [&](const PG::Edge_report& r, const std::string& what) {
+      const Q e2 = pg_oracle::squared_distance(q_[r.i], q_[r.j]);
+      if (r.witnesses.size() != 2 || !in_tree(r.witnesses[0], r.witnesses[1]) ||
+          !(pg_oracle::squared_distance(q_[r.witnesses[0]], q_[r.witnesses[1]]) < e2))
+        fail(what + ": the witness of an edge in no minimum tree");
+    };
+    if (longest != removed) {
+      if (reports.size() == 2 && reports[0].reason == PG::Edge_reason::in_no_minimum_tree) {
+        // The reconnecting edge is in no minimum tree: it is left out, and the removed edge is missing.
+        check_no_tree(reports[0], "mst with a heavier edge");
+        if (!(reports[1].verdict == PG::Edge_verdict::missing && Edge{reports[1].i, reports[1].j} == removed))
+          fail("mst with a heavier edge: the removed edge is not missing");
+      } else if (reports.size() == 2 && reports[1].reason == PG::Edge_reason::in_no_minimum_tree) {
+        check_no_tree(reports[1], "mst with a heavier edge");
+        if (!(reports[0].verdict == PG::Edge_verdict::missing && Edge{reports[0].i, reports[0].j} == removed))
+          fail("mst with a heavier edge: the removed edge is not missing");
+      } else if (reports.size() != 1 || reports[0].reason != PG::Edge_reason::heavier_edge ||
+                 reports[0].witnesses != std::vector<std::size_t>{removed.first, removed.second}) {
+        // Otherwise the candidate is a spanning tree: one edge f on its path between the ends of
+        // the removed edge (the reconnecting edge, or a longer one beside it) is heavier.
         fail("mst with a heavier edge: " + std::to_string(reports.size()) + " reports");
-      else {
+      } else {
         const Edge f{reports[0].i, reports[0].j};
         if (std::find(other.begin(), other.end(), f) == other.end()) fail("mst: the heavier edge is not the candidate's");
-        if (!(pg_oracle::squared_distance(q_[f.first], q_[f.second]) >
-              pg_oracle::squared_distance(q_[removed.first], q_[removed.second])))
+        if (!(pg_oracle::squared_distance(q_[f.first], q_[f.second]) > removed2))
           fail("mst: the replacing edge is not lighter");
+        ++t_.exchanges;
       }
     } else if (!reports.empty()) {
       fail("mst: another minimum tree was not accepted");
@@ -556,8 +576,40 @@ private:
     if (random_non_edge(tree, x)) {
       cut.push_back(x);
       reports = verify(c, cut, s);
-      if (reports.size() != 1 || reports[0].reason != PG::Edge_reason::closes_cycle || Edge{reports[0].i, reports[0].j} != x)
-        fail("mst with an extra edge: " + std::to_string(reports.size()) + " reports");
+      if (reports.size() != 1 || Edge{reports[0].i, reports[0].j} != x) fail("mst with an extra edge: reports");
+      else if (reports[0].reason == PG::Edge_reason::in_no_minimum_tree) check_no_tree(reports[0], "mst extra edge");
+      else if (reports[0].reason != PG::Edge_reason::closes_cycle) fail("mst with an extra edge: reason");
+    }
+    // A random spanning tree of the Delaunay graph: minimal iff its sorted squared lengths are the
+    // true tree's; otherwise every report is an edge in no minimum tree or a heavier edge.
+    {
+      Edges dg = PG::make_delaunay_graph(pts_).edges;
+      pg_gen::shuffle(e_, dg);
+      std::vector<std::size_t> root(sites_.representative.size());
+      for (std::size_t i = 0; i < root.size(); ++i) root[i] = i;
+      const std::function<std::size_t(std::size_t)> find = [&](std::size_t v) {
+        return root[v] == v ? v : root[v] = find(root[v]);
+      };
+      Edges random_tree;
+      for (const Edge& e : dg)
+        if (find(e.first) != find(e.second)) root[find(e.first)] = find(e.second), random_tree.push_back(e);
+      std::vector<Q> mine, best;
+      for (const Edge& e : random_tree) mine.push_back(pg_oracle::squared_distance(q_[e.first], q_[e.second]));
+      for (const Edge& e : tree) best.push_back(pg_oracle::squared_distance(q_[e.first], q_[e.second]));
+      std::sort(mine.begin(), mine.end());
+      std::sort(best.begin(), best.end());
+      reports = verify(c, random_tree, s);
+      if ((mine == best) != reports.empty()) fail("mst: a random spanning tree judged wrongly");
+      for (const auto& r : reports) {
+        const Q f2 = pg_oracle::squared_distance(q_[r.i], q_[r.j]);
+        if (r.reason == PG::Edge_reason::in_no_minimum_tree) check_no_tree(r, "random spanning tree");
+        else if (r.reason == PG::Edge_reason::heavier_edge) {
+          if (r.witnesses.size() != 2 || !in_tree(r.witnesses[0], r.witnesses[1]) ||
+              !(pg_oracle::squared_distance(q_[r.witnesses[0]], q_[r.witnesses[1]]) < f2))
+            fail("random spanning tree: the witness of a heavier edge");
+          ++t_.exchanges;
+        } else if (r.verdict != PG::Edge_verdict::missing) fail("random spanning tree: unexpected report");
+      }
     }
     ++t_.trees;
   }
@@ -596,12 +648,14 @@ void sweep(std::size_t count)
             << " true graphs accepted, " << t.reports << " reports, " << t.witnesses << " lune witnesses and "
             << t.delaunay_certificates << " Delaunay certificates checked, " << t.triangulation_checks
             << " triangulation edges removed (" << t.triangulation_reported << " in every triangulation), "
-            << t.knn_ranks << " rank checks, " << t.trees << " trees" << std::endl;
+            << t.knn_ranks << " rank checks, " << t.trees << " trees (" << t.exchanges << " heavier spanning trees)"
+            << std::endl;
   CHECK(failing == 0);
   CHECK(t.witnesses > 0);
   CHECK(t.delaunay_certificates > 0);
   CHECK(t.triangulation_reported > 0);
   CHECK(t.triangulation_reported < t.triangulation_checks);
+  CHECK(t.exchanges > 0);
 }
 
 } // namespace
@@ -648,6 +702,30 @@ TEST_CASE("verify_graph: the open Gabriel graph of a grid against a Delaunay-fil
   CHECK(s.extra == 0);
   CHECK(s.missing == 9); // the 9 diagonals the triangulation left out
   for (const auto& r : reports) CHECK(r.verdict == PG::Edge_verdict::missing);
+}
+
+TEST_CASE("verify_graph: a spanning tree of edges that are each in some minimum tree", "[3d]")
+{
+  // ab = cd = 1 and the four other pairs sqrt(3/2): the minimum trees are ab, cd and one of the
+  // four; the tree ac, ad, bc uses three of them and is not minimal.
+  const std::vector<K::Point_3> p = {{-0.5, 0, 0}, {0.5, 0, 0}, {0, -0.5, 1}, {0, 0.5, 1}};
+  PG::Graph_arguments<double> a;
+  std::vector<PG::Edge_report> reports;
+  const std::vector<PG::Edge> candidate = {{0, 2}, {0, 3}, {1, 2}};
+  const PG::Verification_summary s =
+    PG::verify_graph(PG::Graph_kind::minimum_spanning_tree, p, a, candidate, std::back_inserter(reports));
+  CHECK_FALSE(s.equal);
+  CHECK(s.components == 1);
+  REQUIRE(reports.size() == 2);
+  for (const auto& r : reports) {
+    CHECK(r.verdict == PG::Edge_verdict::extra);
+    CHECK(r.reason == PG::Edge_reason::heavier_edge);
+    CHECK(r.radius_i == 1.0);
+  }
+  const std::set<std::vector<std::size_t>> witnesses = {reports[0].witnesses, reports[1].witnesses};
+  CHECK(witnesses == std::set<std::vector<std::size_t>>{{0, 1}, {2, 3}});
+  const std::vector<PG::Edge> minimal = {{0, 1}, {2, 3}, {1, 3}};
+  CHECK(PG::verify_graph(PG::Graph_kind::minimum_spanning_tree, p, a, minimal, std::back_inserter(reports)).equal);
 }
 
 int main(int argc, char* argv[]) { return pt::run_catch(argc, argv); }

@@ -34,6 +34,7 @@ struct Graph_command_line
   const PG::Graph_kind_info* graph = nullptr;
   std::string graph_name;                 // as given: the kind's name or its alias (sig, rsig)
   std::string input;
+  std::string edges_input;                // verify: the candidate edges
   std::vector<const Option*> given;       // the graph options given, in order
   std::string beta_text;                  // --beta and --radius are read with the coordinates' number type
   std::string radius_text;
@@ -84,13 +85,38 @@ inline const PG::Graph_kind_info& find_graph_or_throw(const std::string& name)
   throw Cli_error(msg + " (available: " + all + ")");
 }
 
-inline Graph_command_line parse_graph_command_line(int argc, char** argv)
+// `verify`: the options of `proximity_graph verify GRAPH [options] POINTS EDGES`: those of the
+// graphs except the output format's, which are its own.
+inline const std::vector<Option>& verify_command_options()
+{
+  static const std::vector<Option> options = [] {
+    std::vector<Option> v;
+    for(const Option& o : graph_command_options()) {
+      const std::string name = o.name;
+      if(name == "--virtual" || name == "--format" || name == "--output") continue;
+      v.push_back(o);
+      if(name == "--duplicates") {
+        v.push_back({"--format", nullptr, "text|json",
+                     "text (default): one line per difference; json: one\nobject with the counts and the differences"});
+        v.push_back({"--output", "-o", "FILE",
+                     "write to FILE instead of standard output ('-'); FILE\nis replaced only when the output is complete"});
+      }
+    }
+    return v;
+  }();
+  return options;
+}
+
+// The command line of a graph command, or with `verify` set, of `proximity_graph verify GRAPH
+// [options] POINTS EDGES` (its arguments after `verify`).
+inline Graph_command_line parse_graph_command_line(int argc, char** argv, bool verify = false)
 {
   Graph_command_line o;
   std::string r_text, k_text, prune_text, k_pca_text, axis_ratio_text;
   bool have_format = false;
   const std::vector<std::string> positional = parse_options(
-    argc, argv, 1, graph_command_options(), Option_syntax::attached, std::string(),
+    argc, argv, verify ? 2 : 1, verify ? verify_command_options() : graph_command_options(), Option_syntax::attached,
+    verify ? std::string("verify") : std::string(),
     [&](const Option& option, const std::string& value) {
       const std::string name = option.name;
       if(option.parameters != 0) o.given.push_back(&option);
@@ -113,6 +139,11 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv)
         if(value == "merge") o.reject_duplicates = false;
         else if(value == "error") o.reject_duplicates = true;
         else throw Cli_error("invalid argument '" + value + "' for --duplicates (use merge or error)");
+      } else if(name == "--format" && verify) {
+        if(value == "text") o.format = Format::edges;
+        else if(value == "json") o.format = Format::json;
+        else throw Cli_error("invalid argument '" + value + "' for --format (use text or json)");
+        have_format = true;
       } else if(name == "--format") {
         if(!parse_format(value, o.format))
           throw Cli_error("invalid argument '" + value + "' for --format (use edges, ply, svg or json)");
@@ -120,16 +151,33 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv)
       }
     });
 
-  if(positional.empty())
-    throw Cli_error("missing GRAPH and INPUT (usage: proximity_graph GRAPH [options] INPUT; see --help)");
-  o.graph_name = positional[0];
-  o.graph = &find_graph_or_throw(o.graph_name);
-  if(positional.size() < 2) throw Cli_error("missing INPUT (a file name, or '-' for standard input)");
-  if(positional.size() > 2) throw Cli_error("unexpected argument '" + positional[2] + "' (only one INPUT is read)");
-  o.input = positional[1];
+  if(verify) {
+    if(positional.empty())
+      throw Cli_error("missing GRAPH, POINTS and EDGES (usage: proximity_graph verify GRAPH [options] POINTS EDGES; "
+                      "see --help)");
+    o.graph_name = positional[0];
+    o.graph = &find_graph_or_throw(o.graph_name);
+    if(positional.size() < 3)
+      throw Cli_error(positional.size() < 2 ? "missing POINTS and EDGES (two file names; '-' for standard input)"
+                                            : "missing EDGES (a file name, or '-' for standard input)");
+    if(positional.size() > 3) throw Cli_error("unexpected argument '" + positional[3] + "' (verify reads POINTS and EDGES)");
+    o.input = positional[1];
+    o.edges_input = positional[2];
+    if(o.input == "-" && o.edges_input == "-") throw Cli_error("POINTS and EDGES cannot both be standard input ('-')");
+  } else {
+    if(positional.empty())
+      throw Cli_error("missing GRAPH and INPUT (usage: proximity_graph GRAPH [options] INPUT; see --help)");
+    o.graph_name = positional[0];
+    o.graph = &find_graph_or_throw(o.graph_name);
+    if(positional.size() < 2) throw Cli_error("missing INPUT (a file name, or '-' for standard input)");
+    if(positional.size() > 2) throw Cli_error("unexpected argument '" + positional[2] + "' (only one INPUT is read)");
+    o.input = positional[1];
+  }
 
   if(o.output == "-") o.output.clear();
-  if(!have_format && !o.output.empty()) {
+  if(!have_format && !o.output.empty() && verify) {
+    if(has_extension(o.output, ".json")) o.format = Format::json;
+  } else if(!have_format && !o.output.empty()) {
     if(has_extension(o.output, ".svg")) o.format = Format::svg;
     else if(has_extension(o.output, ".json")) o.format = Format::json;
     else if(has_extension(o.output, ".ply")) o.format = Format::ply;

@@ -16,7 +16,7 @@
 #include "commands/graph_command_line.h"
 #include "commands/graph_help.h"
 #include "commands/graph_numbers.h"
-#include "mesh_file_reader.h"
+#include "commands/graph_points.h"
 #include "output_writers.h"
 #include "point_reader.h"
 #include "progress.h"
@@ -105,28 +105,6 @@ Built_graph build_graph(const std::vector<Point>& points, const FT& beta, const 
                                                                  : PG::Duplicates_policy::merge);
   PG::Any_graph g = PG::make_graph<CGAL::Parallel_if_available_tag>(o.graph->kind, points, a, np);
   return std::visit([](auto&& graph) { return Built_graph(std::move(graph)); }, std::move(g));
-}
-
-template <class K, int Dim, class Number>
-std::vector<typename Point_type<K, Dim>::type> make_points(const Raw_points<Number>& raw)
-{
-  std::vector<typename Point_type<K, Dim>::type> points;
-  const std::size_t n = raw.size(), d = std::size_t(raw.dimension);
-  points.reserve(n);
-  const auto& c = raw.coordinates;
-  std::vector<typename K::FT> row;   // one point's coordinates, for Point_d
-  for(std::size_t i = 0; i < n; ++i) {
-    if constexpr(Dim == 2) {
-      points.emplace_back(value_of(c[2 * i]), value_of(c[2 * i + 1]));
-    } else if constexpr(Dim == 3) {
-      points.emplace_back(value_of(c[3 * i]), value_of(c[3 * i + 1]), value_of(c[3 * i + 2]));
-    } else {
-      row.clear();
-      for(std::size_t k = 0; k < d; ++k) row.push_back(value_of(c[d * i + k]));
-      points.emplace_back(int(d), row.begin(), row.end());
-    }
-  }
-  return points;
 }
 
 // The notes on stderr: the merged duplicates, and what pruning made virtual.
@@ -281,35 +259,12 @@ template <class K, class Number, class Parser>
 int run(const Graph_command_line& o, Parser parser, Progress& progress)
 {
   typedef typename K::FT FT;
-  const Real_parameter<FT> beta =
-    o.has("--beta")
-      ? parse_real_parameter<FT, Number>("--beta", o.beta_text, o.exact_input, parser,
-                                         [](const FT& b) { return b >= FT(1) ? std::string() : std::string("must be at least 1"); })
-      : Real_parameter<FT>{FT(2), 2.0, "2"};
-  const Real_parameter<FT> radius =
-    o.has("--radius")
-      ? parse_real_parameter<FT, Number>("--radius", o.radius_text, o.exact_input, parser,
-                                         [](const FT& r) { return r > FT(0) ? std::string() : std::string("must be positive"); })
-      : Real_parameter<FT>{FT(1), 1.0, "1"};
+  const auto [beta, radius] = real_parameters<FT, Number>(o, parser);
 
   const std::string name = display_name(o.input);
   const Dimension_range dims = accepted_dimensions(*o.graph, o.graph_name);
 
-  progress.phase(("reading " + name).c_str());
-  Raw_points<Number> raw;
-  if(is_mesh_file(o.input)) {
-    Raw_points<double> mesh = read_mesh_points(o.input);
-    raw.dimension = mesh.dimension;
-    raw.coordinates.reserve(mesh.coordinates.size());
-    for(double x : mesh.coordinates) raw.coordinates.push_back(Number(x));
-  } else {
-    Input_text text(o.input);
-    raw = parse_point_text<Number>(text.view(), name, dims, parser,
-                                   [&](std::string_view t, Parse_status st) { return token_hint(t, st, o.exact_input); },
-                                   &progress);
-  }
-  if(!dims.contains(raw.dimension))
-    throw Cli_error(name, 0, std::to_string(raw.dimension) + "D points, but " + dims.graph + " needs " + dims.requirement());
+  Raw_points<Number> raw = read_graph_points<Number>(o.input, name, dims, parser, o.exact_input, progress);
   if(o.format == Format::svg && raw.dimension != 2)
     throw Cli_error("--format svg draws 2D points only, and " + name + " has " + std::to_string(raw.dimension) +
                     "D points (use " + (raw.dimension == 3 ? "ply or json)" : "edges or json)"));

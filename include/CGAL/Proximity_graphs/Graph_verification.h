@@ -46,8 +46,10 @@ enum class Edge_reason
   not_nearest,       ///< neighbour lists: `j` is not among the k sites of `i` (its rank is `true_rank`; `witnesses`
                      ///< are the sites of the true list ranked before it)
   duplicate_point,   ///< `i` or `j` is a point coincident with the lower index `witnesses[0]`, which stands for it
-  heavier_edge,      ///< spanning tree: the candidate tree is not minimal; `witnesses` is the lighter edge of the
-                     ///< true tree whose cycle in the candidate contains `i j`
+  in_no_minimum_tree, ///< spanning tree: `i j` is longer than every edge of the true tree's path between its ends,
+                      ///< the longest of which is `witnesses` (its length in `radius_i`)
+  heavier_edge,      ///< spanning tree: the candidate is a spanning tree but not minimal; `witnesses` is the lighter
+                     ///< edge of the true tree whose cycle in the candidate contains `i j` (its length in `radius_i`)
   closes_cycle       ///< spanning tree: `i j` closes a cycle of the candidate's earlier edges (in the order given)
 };
 
