@@ -63,3 +63,6 @@ target_compile_definitions(evaluate_projection PRIVATE PG_DATA_DIR="${PROJECT_SO
 # a parameter sweep, the build time at 1e6 points and projections of the surface built on either graph.
 add_executable(benchmark_ellipsoidal_sheets benchmark_ellipsoidal_sheets.cpp)
 target_link_libraries(benchmark_ellipsoidal_sheets PRIVATE Proximity_graphs)
+
+add_executable(benchmark_verify benchmark_verify.cpp)
+target_link_libraries(benchmark_verify PRIVATE Proximity_graphs)

@@ -17,6 +17,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -32,14 +33,16 @@ struct Site_indices
   std::vector<std::size_t> representative; // input index -> lowest index of its group
   std::vector<std::size_t> position;       // input index of a representative -> its site position; none for others
 
-  Site_indices(std::size_t n, const std::vector<std::vector<std::size_t>>& groups,
-               const std::vector<std::size_t>& representatives)
-    : representative(n), position(n, none)
+  // The sites of n points with the groups of coincident points `groups` (as the graphs report
+  // them): the representatives in ascending order are the sites 0, 1, ...
+  Site_indices(std::size_t n, const std::vector<std::vector<std::size_t>>& groups) : representative(n), position(n, none)
   {
     for(std::size_t i = 0; i < n; ++i) representative[i] = i;
     for(const auto& g : groups)
       for(std::size_t i : g) representative[i] = g.front();
-    for(std::size_t s = 0; s < representatives.size(); ++s) position[representatives[s]] = s;
+    std::size_t s = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(representative[i] == i) position[i] = s++;
   }
   std::size_t size() const { return representative.size(); }
   bool is_site(std::size_t i) const { return representative[i] == i; }
@@ -51,14 +54,18 @@ template <class EdgeRange>
 std::vector<Edge> checked_candidate(const EdgeRange& candidate, std::size_t n)
 {
   std::vector<Edge> edges;
+  if constexpr(std::is_same<typename std::iterator_traits<decltype(std::begin(candidate))>::iterator_category,
+                            std::random_access_iterator_tag>::value)
+    edges.reserve(std::size_t(std::end(candidate) - std::begin(candidate)));
   std::size_t position = 0;
   for(const auto& e : candidate) {
     const std::size_t a = std::size_t(e.first), b = std::size_t(e.second);
-    const std::string what = "candidate edge " + std::to_string(position) + " (" + std::to_string(a) + " " +
-                             std::to_string(b) + ")";
-    if(a >= n || b >= n)
+    if(a >= n || b >= n || a == b) {
+      const std::string what = "candidate edge " + std::to_string(position) + " (" + std::to_string(a) + " " +
+                               std::to_string(b) + ")";
+      if(a == b) throw Invalid_input(what + ": a self-loop");
       throw Invalid_input(what + ": index out of range (there are " + std::to_string(n) + " points)");
-    if(a == b) throw Invalid_input(what + ": a self-loop");
+    }
     edges.emplace_back(a, b);
     ++position;
   }
@@ -92,11 +99,11 @@ inline std::vector<Edge> undirected_site_edges(const std::vector<Edge>& candidat
   for(const Edge& e : candidate)
     if(keep_site_edge(e, sites, false, reports))
       edges.emplace_back((std::min)(e.first, e.second), (std::max)(e.first, e.second));
-  std::sort(edges.begin(), edges.end());
-  std::vector<Edge> unique;
-  unique.reserve(edges.size());
+  if(!std::is_sorted(edges.begin(), edges.end())) std::sort(edges.begin(), edges.end());
+  // In place: each pair once, a repeated pair reported once.
+  std::size_t kept = 0;
   for(std::size_t e = 0; e < edges.size(); ++e) {
-    if(!unique.empty() && unique.back() == edges[e]) {
+    if(kept > 0 && edges[kept - 1] == edges[e]) {
       if(e < 2 || edges[e - 2] != edges[e]) {
         Edge_report r;
         r.verdict = Edge_verdict::repeated;
@@ -106,9 +113,10 @@ inline std::vector<Edge> undirected_site_edges(const std::vector<Edge>& candidat
       }
       continue;
     }
-    unique.push_back(edges[e]);
+    edges[kept++] = edges[e];
   }
-  return unique;
+  edges.resize(kept);
+  return edges;
 }
 
 // a \ b of two sorted edge sets.

@@ -21,6 +21,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -34,17 +36,27 @@ namespace internal {
 // The pieces of the true graph that the certificates need, whatever its result type.
 struct True_graph
 {
-  std::vector<Edge> edges;          // what the candidate must equal: sorted, real edges only
-  std::vector<Edge> virtual_edges;  // pruned radius graphs: the virtual edges, sorted
+  True_graph() = default;
+  True_graph(const True_graph&) = delete; // `edges` may point into the object itself
+  True_graph& operator=(const True_graph&) = delete;
+
+  std::size_t number_of_points = 0;
+  std::vector<std::vector<std::size_t>> duplicate_groups;
+  const std::vector<Edge>* edges = nullptr; // what the candidate must equal: sorted, real edges only
+  std::vector<Edge> real_edges;             // pruned radius graphs: the real edges (else `edges` is the graph's)
+  std::vector<Edge> virtual_edges;          // pruned radius graphs: the virtual edges, sorted
   const Influence_graph* influence = nullptr;
   const Ellipsoidal_influence_graph* ellipsoids = nullptr;
   const Nearest_neighbor_lists* lists = nullptr;
 };
 
-inline True_graph true_graph_of(const Any_graph& g)
+inline void read_true_graph(const Any_graph& g, True_graph& t)
 {
-  True_graph t;
-  if(const auto* e = std::get_if<Edge_list>(&g)) t.edges = e->edges;
+  std::visit([&t](const auto& x) {
+    t.number_of_points = x.number_of_points;
+    t.duplicate_groups = x.duplicate_groups;
+  }, g);
+  if(const auto* e = std::get_if<Edge_list>(&g)) t.edges = &e->edges;
   else if(const auto* l = std::get_if<Nearest_neighbor_lists>(&g)) t.lists = l;
   else {
     const Influence_graph* ig = std::get_if<Influence_graph>(&g);
@@ -53,10 +65,13 @@ inline True_graph true_graph_of(const Any_graph& g)
       ig = t.ellipsoids;
     }
     t.influence = ig;
-    t.edges = ig->real_edges();
-    t.virtual_edges = ig->virtual_edges();
+    t.edges = &ig->edges;
+    if(std::find(ig->is_virtual.begin(), ig->is_virtual.end(), 1) != ig->is_virtual.end()) {
+      t.real_edges = ig->real_edges();
+      t.virtual_edges = ig->virtual_edges();
+      t.edges = &t.real_edges;
+    }
   }
-  return t;
 }
 
 // The radius of the ellipsoid of point p in the direction of q (doubles, for the report).
@@ -100,28 +115,44 @@ Empty_sphere_answer empty_sphere_answer(const Exact_coordinates<FT>& exact,
   return empty_sphere_program(exact, e.first, e.second, around);
 }
 
-// Directed neighbour lists: each site's row of the candidate against its true row.
-template <class FT>
-void check_lists(const Input_sites<FT>& input, const Site_indices& sites, const std::vector<Edge>& candidate,
-                 const Nearest_neighbor_lists& lists, bool distance_ranks, std::vector<Edge_report>& reports)
+// Directed neighbour lists: each site's row of the candidate against its true row. The rows are
+// the candidate's pairs grouped by their first index in the order given (a stable counting sort),
+// `search()` gives the exact distance ranks of the extra entries.
+template <class Search>
+void check_lists(const Site_indices& sites, const std::vector<Edge>& candidate, const Nearest_neighbor_lists& lists,
+                 const Search& search, std::vector<Edge_report>& reports)
 {
   const std::size_t n = sites.size();
-  std::vector<std::vector<std::size_t>> rows(n);
+  std::vector<std::size_t> start(n + 1, 0), row_entries;
+  std::vector<Edge> kept;
+  kept.reserve(candidate.size());
   for(const Edge& e : candidate)
-    if(keep_site_edge(e, sites, true, reports)) rows[e.first].push_back(e.second);
-  std::unique_ptr<Neighborhood_witnesses<FT>> search;
+    if(keep_site_edge(e, sites, true, reports)) {
+      kept.push_back(e);
+      ++start[e.first + 1];
+    }
+  for(std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  row_entries.resize(kept.size());
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for(const Edge& e : kept) row_entries[next[e.first]++] = e.second;
+  }
   std::vector<std::uint32_t> true_position(n, 0), seen(n, 0);
   for(std::size_t i = 0; i < n; ++i) {
     if(!sites.is_site(i)) continue;
-    const std::vector<std::size_t> truth = lists.neighbors_of(i);
-    for(std::size_t t = 0; t < truth.size(); ++t) true_position[truth[t]] = std::uint32_t(t + 1);
-    const std::vector<std::size_t>& row = rows[i];
-    for(std::size_t c = 0; c < row.size(); ++c) {
-      const std::size_t j = row[c];
+    const std::size_t* truth = lists.neighbors_begin(i);
+    const std::size_t k = lists.k;
+    for(std::size_t t = 0; t < k; ++t) true_position[truth[t]] = std::uint32_t(t + 1);
+    for(std::size_t c = start[i]; c < start[i + 1]; ++c) {
+      const std::size_t j = row_entries[c], rank = c - start[i] + 1;
+      if(seen[j] == 0 && true_position[j] == rank) { // the common case: in place
+        seen[j] = 1;
+        continue;
+      }
       Edge_report r;
       r.i = i;
       r.j = j;
-      r.rank = c + 1;
+      r.rank = rank;
       if(seen[j] != 0) {
         r.verdict = Edge_verdict::repeated;
         reports.push_back(std::move(r));
@@ -131,20 +162,16 @@ void check_lists(const Input_sites<FT>& input, const Site_indices& sites, const 
       if(true_position[j] == 0) {
         r.verdict = Edge_verdict::extra;
         r.reason = Edge_reason::not_nearest;
-        r.witnesses = truth;
-        if(distance_ranks) {
-          if(!search) search = std::make_unique<Neighborhood_witnesses<FT>>(input);
-          r.true_rank = search->rank(sites.position[i], sites.position[j]);
-        }
-        reports.push_back(std::move(r));
-      } else if(true_position[j] != c + 1) {
+        r.witnesses.assign(truth, truth + k);
+        r.true_rank = search(i, j);
+      } else {
         r.verdict = Edge_verdict::misranked;
         r.reason = Edge_reason::in_graph;
         r.true_rank = true_position[j];
-        reports.push_back(std::move(r));
       }
+      reports.push_back(std::move(r));
     }
-    for(std::size_t t = 0; t < truth.size(); ++t)
+    for(std::size_t t = 0; t < k; ++t)
       if(seen[truth[t]] == 0) {
         Edge_report r;
         r.verdict = Edge_verdict::missing;
@@ -153,8 +180,8 @@ void check_lists(const Input_sites<FT>& input, const Site_indices& sites, const 
         r.true_rank = t + 1;
         reports.push_back(std::move(r));
       }
-    for(std::size_t t : truth) true_position[t] = 0;
-    for(std::size_t j : row) seen[j] = 0;
+    for(std::size_t t = 0; t < k; ++t) true_position[truth[t]] = 0;
+    for(std::size_t c = start[i]; c < start[i + 1]; ++c) seen[row_entries[c]] = 0;
   }
 }
 
@@ -163,43 +190,58 @@ std::vector<Edge_report> verify_graph(Graph_kind kind, const PointRange& points,
                                       const EdgeRange& candidate_range, const NP& np, Verification_summary& summary)
 {
   typedef typename Metric_range_helper<PointRange, NP>::FT FT;
-  const Input_sites<FT> input = read_input_sites(points, np);
-  const std::size_t n = input.number_of_points;
-  const Site_indices sites(n, input.duplicate_groups, input.input_index);
+  // The Delaunay triangulation is checked against the Delaunay graph (empty spheres).
+  const Graph_kind built = kind == Graph_kind::delaunay_triangulation ? Graph_kind::delaunay : kind;
+  const Any_graph graph = make_graph<ConcurrencyTag>(built, points, arguments, np);
+  True_graph truth;
+  read_true_graph(graph, truth);
+  const std::size_t n = truth.number_of_points;
+  const Site_indices sites(n, truth.duplicate_groups);
   const std::vector<Edge> candidate = checked_candidate(candidate_range, n);
   summary = Verification_summary();
   summary.candidate_edges = candidate.size();
   std::vector<Edge_report> reports;
 
-  // The Delaunay triangulation is checked against the Delaunay graph (empty spheres).
-  const Graph_kind built = kind == Graph_kind::delaunay_triangulation ? Graph_kind::delaunay : kind;
-  const Any_graph graph = make_graph<ConcurrencyTag>(built, points, arguments, np);
-  const True_graph truth = true_graph_of(graph);
-  const auto& exact = input.exact;
+  // The exact coordinates and the search structure are made only when a certificate needs them.
+  std::optional<Input_sites<FT>> input_storage;
+  const auto input = [&]() -> const Input_sites<FT>& {
+    if(!input_storage) input_storage.emplace(read_input_sites(points, np));
+    return *input_storage;
+  };
+  std::unique_ptr<Neighborhood_witnesses<FT>> search;
+  const auto searcher = [&]() -> const Neighborhood_witnesses<FT>& {
+    if(!search) search = std::make_unique<Neighborhood_witnesses<FT>>(input());
+    return *search;
+  };
 
   if(truth.lists != nullptr) {
-    check_lists(input, sites, candidate, *truth.lists, kind == Graph_kind::k_nearest_neighbors, reports);
+    const bool ranks = kind == Graph_kind::k_nearest_neighbors;
+    check_lists(sites, candidate, *truth.lists, [&](std::size_t i, std::size_t j) -> std::size_t {
+      return ranks ? searcher().rank(sites.position[i], sites.position[j]) : 0;
+    }, reports);
     summary.true_edges = directed_neighbor_edges(*truth.lists).size();
   } else if(kind == Graph_kind::minimum_spanning_tree) {
-    check_spanning_tree(exact, sites, candidate, truth.edges, reports, summary);
-    summary.true_edges = truth.edges.size();
+    std::vector<Edge> given;
+    for(const Edge& e : candidate) given.emplace_back((std::min)(e.first, e.second), (std::max)(e.first, e.second));
+    std::sort(given.begin(), given.end());
+    summary.true_edges = truth.edges->size();
+    if(given == *truth.edges) {
+      summary.components = truth.edges->empty() ? (n > 0 ? 1 : 0) : 1;
+    } else {
+      check_spanning_tree(input().exact, sites, candidate, *truth.edges, reports, summary);
+    }
   } else {
-    summary.true_edges = truth.edges.size();
+    summary.true_edges = truth.edges->size();
     const std::vector<Edge> given = undirected_site_edges(candidate, sites, reports);
-    const std::vector<Edge> extra = edge_difference(given, truth.edges);
-    const std::vector<Edge> missing = edge_difference(truth.edges, given);
+    const std::vector<Edge> extra = edge_difference(given, *truth.edges);
+    const std::vector<Edge> missing = edge_difference(*truth.edges, given);
     const bool delaunay = built == Graph_kind::delaunay;
     std::vector<std::vector<std::size_t>> adjacent;
     if(delaunay && (!extra.empty() || (kind == Graph_kind::delaunay_triangulation && !missing.empty())))
-      adjacent = adjacency_of(n, truth.edges);
+      adjacent = adjacency_of(n, *truth.edges);
     const Neighborhood closed_or_open =
       parameters::choose_parameter(parameters::get_parameter(np, internal_np::neighborhood), arguments.neighborhood);
     const bool closed = closed_or_open == Neighborhood::closed;
-    std::unique_ptr<Neighborhood_witnesses<FT>> search;
-    const auto searcher = [&]() -> const Neighborhood_witnesses<FT>& {
-      if(!search) search = std::make_unique<Neighborhood_witnesses<FT>>(input);
-      return *search;
-    };
 
     for(const Edge& e : missing) {
       Edge_report r;
@@ -207,7 +249,7 @@ std::vector<Edge_report> verify_graph(Graph_kind kind, const PointRange& points,
       r.i = e.first;
       r.j = e.second;
       if(kind == Graph_kind::delaunay_triangulation &&
-         empty_sphere_answer(exact, adjacent, e).status != Empty_sphere_status::in_every_triangulation)
+         empty_sphere_answer(input().exact, adjacent, e).status != Empty_sphere_status::in_every_triangulation)
         continue; // some Delaunay triangulation leaves it out
       reports.push_back(std::move(r));
     }
@@ -216,6 +258,7 @@ std::vector<Edge_report> verify_graph(Graph_kind kind, const PointRange& points,
       r.verdict = Edge_verdict::extra;
       r.i = e.first;
       r.j = e.second;
+      const auto& exact = input().exact;
       r.length = exact.approximate_distance(e.first, e.second);
       switch(built) {
       case Graph_kind::gabriel:
