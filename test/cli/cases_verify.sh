@@ -116,38 +116,37 @@ PY
   grep -q '; 2 components: differs$' err || fail "mst: components in the summary"
 }
 
+# check_bad_edges CONTENT MESSAGE: an edges file with CONTENT is the error MESSAGE.
+check_bad_edges() {
+  printf -- "$1" >bad_edges.txt
+  run verify gabriel grid4.txt bad_edges.txt
+  expect_error "$2"
+}
+
+# check_bad_call MESSAGE ARGS...: `verify ARGS...` is the error MESSAGE.
+check_bad_call() {
+  local message=$1
+  shift
+  run verify "$@" </dev/null
+  expect_error "$message"
+}
+
 case_verify_bad_input() {
   make_grid4
   printf '0 1\n0 x\n' >bad.txt
-  run verify gabriel grid4.txt bad.txt
-  expect_error "bad.txt:2: 'x' is not a point index" || return
-  printf '# comment\n\n0 1\n0 16\n' >range.txt
-  run verify gabriel grid4.txt range.txt
-  expect_error "range.txt:4: point index 16 out of range (the points are 0 to 15)" || return
-  printf '3 3\n' >loop.txt
-  run verify gabriel grid4.txt loop.txt
-  expect_error "loop.txt:1: a self-loop 3 3" || return
-  printf '1 2 3\n' >three.txt
-  run verify gabriel grid4.txt three.txt
-  expect_error "three.txt:1: expected an edge 'i j' (two point indices), got 3 values" || return
-  printf -- '-1 2\n' >negative.txt
-  run verify gabriel grid4.txt negative.txt
-  expect_error "negative.txt:1: '-1' is not a point index" || return
-  run verify gabriel grid4.txt
-  expect_error "proximity_graph: missing EDGES" || return
-  run verify gabriel - - </dev/null
-  expect_error "proximity_graph: POINTS and EDGES cannot both be standard input" || return
-  run verify gabriel --format ply grid4.txt bad.txt
-  expect_error "proximity_graph: invalid argument 'ply' for --format (use text or json)" || return
-  run verify rsig --prune 1 --virtual grid4.txt bad.txt
-  expect_error "proximity_graph:" "--virtual" || return
-  run verify knn grid4.txt bad.txt
-  expect_error "proximity_graph: the knn graph needs --k K" || return
-  run verify nosuch grid4.txt bad.txt
-  expect_error "proximity_graph: unknown graph 'nosuch'" || return
+  check_bad_edges '0 1\n0 x\n' "bad_edges.txt:2: 'x' is not a point index" || return
+  check_bad_edges '# comment\n\n0 1\n0 16\n' "bad_edges.txt:4: point index 16 out of range (the points are 0 to 15)" || return
+  check_bad_edges '3 3\n' "bad_edges.txt:1: a self-loop 3 3" || return
+  check_bad_edges '1 2 3\n' "bad_edges.txt:1: expected an edge 'i j' (two point indices), got 3 values" || return
+  check_bad_edges '-1 2\n' "bad_edges.txt:1: '-1' is not a point index" || return
+  check_bad_call "proximity_graph: missing EDGES" gabriel grid4.txt || return
+  check_bad_call "proximity_graph: POINTS and EDGES cannot both be standard input" gabriel - - || return
+  check_bad_call "proximity_graph: invalid argument 'ply' for --format (use text or json)" gabriel --format ply grid4.txt bad.txt || return
+  check_bad_call "proximity_graph: unknown option '--virtual'" rsig --prune 1 --virtual grid4.txt bad.txt || return
+  check_bad_call "proximity_graph: the knn graph needs --k K" knn grid4.txt bad.txt || return
+  check_bad_call "proximity_graph: unknown graph 'nosuch'" nosuch grid4.txt bad.txt || return
+  check_bad_call "proximity_graph: cannot open 'missing_file.txt'" sig grid4.txt missing_file.txt || return
   printf '0 1\n' >one.txt
-  run verify sig grid4.txt missing_file.txt
-  expect_error "proximity_graph: cannot open 'missing_file.txt'" || return
   printf '0 0\n' >single.txt
   run verify gabriel single.txt one.txt
   expect_rc 2 || return

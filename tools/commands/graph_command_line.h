@@ -85,6 +85,21 @@ inline const PG::Graph_kind_info& find_graph_or_throw(const std::string& name)
   throw Cli_error(msg + " (available: " + all + ")");
 }
 
+// The value of a real-valued option: a decimal number that `valid` accepts, or an error saying it
+// must be `requirement` (unparsable) or `range` (out of range).
+template <class Valid>
+double parse_real_option(const char* option, const std::string& text, const char* requirement, const char* range,
+                         const Valid& valid)
+{
+  double x;
+  const Parse_status st = parse_double(text, x);
+  if(st != Parse_status::ok)
+    throw Cli_error(std::string(option) + " " + internal::quoted_token(text) + " " + parse_status_message(st) +
+                    " (it must be " + requirement + ")");
+  if(!valid(x)) throw Cli_error(std::string(option) + " must be " + range + ", got " + internal::quoted_token(text));
+  return x;
+}
+
 // `verify`: the options of `proximity_graph verify GRAPH [options] POINTS EDGES`: those of the
 // graphs except the output format's, which are its own.
 inline const std::vector<Option>& verify_command_options()
@@ -207,23 +222,12 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv, bool v
   else if(g.kind == PG::Graph_kind::ellipsoidal_sphere_of_influence) o.r = 3;
   if(o.has("--k")) o.k = parse_count("--k", k_text);
   if(o.has("--k-pca")) o.pca_neighbors = parse_count("--k-pca", k_pca_text);
-  if(o.has("--axis-ratio")) {
-    double a;
-    const Parse_status st = parse_double(axis_ratio_text, a);
-    if(st != Parse_status::ok)
-      throw Cli_error("--axis-ratio " + internal::quoted_token(axis_ratio_text) + " " + parse_status_message(st) +
-                      " (it must be a number in (0, 1])");
-    if(!(a > 0.0 && a <= 1.0))
-      throw Cli_error("--axis-ratio must be in (0, 1], got " + internal::quoted_token(axis_ratio_text));
-    o.axis_ratio = a;
-  }
+  if(o.has("--axis-ratio"))
+    o.axis_ratio = parse_real_option("--axis-ratio", axis_ratio_text, "a number in (0, 1]", "in (0, 1]",
+                                     [](double a) { return a > 0.0 && a <= 1.0; });
   if(o.has("--prune")) {
-    double f;
-    const Parse_status st = parse_double(prune_text, f);
-    if(st != Parse_status::ok)
-      throw Cli_error("--prune " + internal::quoted_token(prune_text) + " " + parse_status_message(st) +
-                      " (it must be a number >= 0)");
-    if(!(f >= 0.0)) throw Cli_error("--prune must be at least 0, got " + internal::quoted_token(prune_text));
+    const double f = parse_real_option("--prune", prune_text, "a number >= 0", "at least 0",
+                                       [](double x) { return x >= 0.0; });
     o.prune = true;
     o.prune_factor = f + 0.0;   // -0 is 0
   }
