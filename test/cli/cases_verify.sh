@@ -67,6 +67,9 @@ case_verify_differences() {
   expect_rc 1 || return
   grep -qx 'extra 0 15 site 1 inside its open lune' out || fail "rng: the lowest witness"
   grep -qx 'extra 1 4 site 0 inside its open lune' out || fail "rng: the diagonal's witness"
+  run verify rng --exact-values grid4.txt cand.txt
+  grep -qx 'extra 1 4 site 0 inside its open lune (beta (v-i).(j-i) - |v-i|^2 = 1, beta (v-j).(i-j) - |v-j|^2 = 1)' out ||
+    fail "rng: exact values"
   printf '0 5\n' >diag.txt
   run verify gabriel --closed grid4.txt diag.txt
   grep -qx 'extra 0 5 site 1 on the boundary of its closed ball' out || fail "closed gabriel: boundary witness"

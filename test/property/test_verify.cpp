@@ -261,6 +261,20 @@ private:
       const bool expected = r.reason == PG::Edge_reason::site_inside ? side < 0
                             : r.reason == PG::Edge_reason::site_on_boundary ? (side == 0 && closed) : false;
       if (!expected) return fail(at + "witness " + std::to_string(w) + " on side " + std::to_string(side));
+      // The exact values of the test, as the report gives them.
+      const auto& p = q_[r.i];
+      const auto& q = q_[r.j];
+      const auto& x = q_[w];
+      std::vector<Q> expected_values;
+      if (beta == 1) expected_values = {pg_oracle::dot(pg_oracle::minus(x, p), pg_oracle::minus(x, q))};
+      else
+        expected_values = {beta * pg_oracle::dot(pg_oracle::minus(x, p), pg_oracle::minus(q, p)) -
+                             pg_oracle::squared_distance(x, p),
+                           beta * pg_oracle::dot(pg_oracle::minus(x, q), pg_oracle::minus(p, q)) -
+                             pg_oracle::squared_distance(x, q)};
+      if (r.values.size() != expected_values.size()) return fail(at + "values");
+      for (std::size_t k = 0; k < r.values.size(); ++k)
+        if (parse_fraction(r.values[k]) != expected_values[k]) return fail(at + "value " + r.values[k]);
       for (std::size_t v : sites_.list) {
         if (v >= w) break;
         if (v == r.i || v == r.j) continue;

@@ -35,6 +35,7 @@ struct Graph_command_line
   std::string graph_name;                 // as given: the kind's name or its alias (sig, rsig)
   std::string input;
   std::string edges_input;                // verify: the candidate edges
+  bool exact_values = false;              // verify: --exact-values
   std::vector<const Option*> given;       // the graph options given, in order
   std::string beta_text;                  // --beta and --radius are read with the coordinates' number type
   std::string radius_text;
@@ -111,6 +112,8 @@ inline const std::vector<Option>& verify_command_options()
       if(name == "--virtual" || name == "--format" || name == "--output") continue;
       v.push_back(o);
       if(name == "--duplicates") {
+        v.push_back({"--exact-values", nullptr, nullptr,
+                     "gabriel, rng, beta: print the exact values of the\nwitness's test as fractions (json has them always)"});
         v.push_back({"--format", nullptr, "text|json",
                      "text (default): one line per difference; json: one\nobject with the counts and the differences"});
         v.push_back({"--output", "-o", "FILE",
@@ -148,6 +151,7 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv, bool v
       else if(name == "--symmetric") o.symmetric = true;
       else if(name == "--mutual") o.mutual = true;
       else if(name == "--exact-input") o.exact_input = true;
+      else if(name == "--exact-values") o.exact_values = true;
       else if(name == "--quiet") o.quiet = true;
       else if(name == "--output") o.output = value;
       else if(name == "--duplicates") {

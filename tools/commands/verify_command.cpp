@@ -126,6 +126,16 @@ std::string list_text(const std::vector<std::size_t>& v)
   return s;
 }
 
+// With --exact-values, the exact values of a lune witness's test.
+std::string values_text(const PG::Edge_report& r, const Graph_command_line& o)
+{
+  if(!o.exact_values || r.values.empty()) return "";
+  std::string s = r.values.size() == 1 ? " ((v-i).(v-j) = " : " (beta (v-i).(j-i) - |v-i|^2 = ";
+  s += r.values[0];
+  if(r.values.size() == 2) s += ", beta (v-j).(i-j) - |v-j|^2 = " + r.values[1];
+  return s + ")";
+}
+
 // The reason of one report, in words and numbers (what `--help` documents).
 std::string reason_text(const PG::Edge_report& r, const Graph_command_line& o)
 {
@@ -149,9 +159,9 @@ std::string reason_text(const PG::Edge_report& r, const Graph_command_line& o)
   }
   switch(r.reason) {
   case PG::Edge_reason::site_inside:
-    return "site " + std::to_string(r.witnesses[0]) + " inside its " + closed + region;
+    return "site " + std::to_string(r.witnesses[0]) + " inside its " + closed + region + values_text(r, o);
   case PG::Edge_reason::site_on_boundary:
-    return "site " + std::to_string(r.witnesses[0]) + " on the boundary of its closed " + region;
+    return "site " + std::to_string(r.witnesses[0]) + " on the boundary of its closed " + region + values_text(r, o);
   case PG::Edge_reason::not_delaunay: {
     std::string s = "no empty sphere: sites " + list_text(r.witnesses) + " weights";
     for(const std::string& w : r.weights) s += " " + w;
@@ -203,6 +213,11 @@ void write_json_report(Writer& w, const PG::Edge_report& r)
   if(!r.witnesses.empty()) {
     w << ", \"witnesses\": [";
     for(std::size_t k = 0; k < r.witnesses.size(); ++k) w << (k == 0 ? "" : ", ") << r.witnesses[k];
+    w << ']';
+  }
+  if(!r.values.empty()) {
+    w << ", \"values\": [";
+    for(std::size_t k = 0; k < r.values.size(); ++k) w << (k == 0 ? "" : ", ") << json_string(r.values[k]);
     w << ']';
   }
   if(!r.weights.empty()) {

@@ -72,6 +72,11 @@ struct Edge_report
   std::vector<std::string> weights;
   /// `not_delaunay`: the parameter t of the point (1 - t) i + t j of the segment, a fraction `"p/q"` in (0, 1)
   std::string segment_parameter;
+  /// `site_inside`, `site_on_boundary`: the exact values of the test, fractions `"p/q"`: for the Gabriel
+  /// graph (v - i).(v - j), negative inside the ball and zero on it; for a lune (β > 1, the RNG with β = 2)
+  /// β (v - i).(j - i) - |v - i|^2 and β (v - j).(i - j) - |v - j|^2, both positive inside, both at least 0
+  /// and one 0 on the boundary (v = `witnesses[0]`)
+  std::vector<std::string> values;
   /// the length of the edge, and the radii or bounds it is compared with (doubles nearest to the exact values)
   double length = std::numeric_limits<double>::quiet_NaN();
   double radius_i = std::numeric_limits<double>::quiet_NaN();

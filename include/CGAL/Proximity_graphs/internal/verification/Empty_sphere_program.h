@@ -9,14 +9,13 @@
 #define CGAL_PROXIMITY_GRAPHS_INTERNAL_VERIFICATION_EMPTY_SPHERE_PROGRAM_H
 
 #include <CGAL/Proximity_graphs/internal/arithmetic/Exact_coordinates.h>
+#include <CGAL/Proximity_graphs/internal/verification/Exact_rationals.h>
 
-#include <CGAL/Exact_rational.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
 
 #include <algorithm>
 #include <cstddef>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -63,20 +62,6 @@ struct Empty_sphere_answer
   std::vector<std::string> weights;  // their weights, exact fractions
   std::string parameter;             // z, an exact fraction in (0, 1)
 };
-
-template <class FT>
-Exact_rational exact_rational_of(const FT& x)
-{
-  if constexpr(std::is_same<FT, double>::value) return Exact_rational(x);
-  else return Exact_rational(CGAL::exact(x));
-}
-
-inline std::string fraction_text(const Exact_rational& x)
-{
-  std::ostringstream s;
-  s << x; // "p/q", or "p" for an integer
-  return s.str();
-}
 
 template <class FT>
 Empty_sphere_answer empty_sphere_program(const Exact_coordinates<FT>& exact, std::size_t p, std::size_t q,

@@ -269,6 +269,7 @@ std::vector<Edge_report> verify_graph(Graph_kind kind, const PointRange& points,
         if(!w) throw std::logic_error("verify_graph: no site in the neighbourhood of an edge outside the graph");
         r.reason = w->side == ON_BOUNDED_SIDE ? Edge_reason::site_inside : Edge_reason::site_on_boundary;
         r.witnesses = {w->site};
+        r.values = searcher().values(e.first, e.second, w->site, beta);
         break;
       }
       case Graph_kind::delaunay: {

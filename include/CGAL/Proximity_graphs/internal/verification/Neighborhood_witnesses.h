@@ -12,6 +12,7 @@
 #include <CGAL/Proximity_graphs/internal/input/Input_sites.h>
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/internal/metric/Search_structure_choice.h>
+#include <CGAL/Proximity_graphs/internal/verification/Exact_rationals.h>
 
 #include <CGAL/enum.h>
 #include <CGAL/number_utils.h>
@@ -21,6 +22,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -111,6 +113,25 @@ public:
       if(c == SMALLER || (c == EQUAL && v < j)) ++nearer;
     });
     return nearer + 1;
+  }
+
+  // The exact values of the test of v against the ball or lune of p and q (input indices), as
+  // Edge_report::values describes them.
+  std::vector<std::string> values(std::size_t p, std::size_t q, std::size_t v, const FT& beta) const
+  {
+    const int d = input_.d;
+    const auto& e = input_.exact;
+    const auto x = [&](std::size_t i, int k) -> Exact_rational { return exact_rational_of(e.coordinate(i, k)); };
+    const auto dot = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t f) -> Exact_rational {
+      Exact_rational s(0);
+      for(int k = 0; k < d; ++k) s += (x(a, k) - x(b, k)) * (x(c, k) - x(f, k));
+      return s;
+    };
+    if(beta == FT(1)) return {fraction_text(dot(v, p, v, q))};
+    const Exact_rational b = exact_rational_of(beta);
+    const Exact_rational at_p = b * dot(v, p, q, p) - dot(v, p, v, p);
+    const Exact_rational at_q = b * dot(v, q, p, q) - dot(v, q, v, q);
+    return {fraction_text(at_p), fraction_text(at_q)};
   }
 
 private:
