@@ -264,7 +264,9 @@ std::vector<Edge_report> verify_graph(Graph_kind kind, const PointRange& points,
       case Graph_kind::gabriel:
       case Graph_kind::relative_neighborhood:
       case Graph_kind::beta_skeleton: {
-        const FT beta = built == Graph_kind::gabriel ? FT(1) : built == Graph_kind::relative_neighborhood ? FT(2) : FT(arguments.beta);
+        const FT beta = built == Graph_kind::gabriel                 ? FT(1)
+                        : built == Graph_kind::relative_neighborhood ? FT(2)
+                                                                     : FT(arguments.beta);
         const auto w = searcher().lowest(sites.position[e.first], sites.position[e.second], beta, closed);
         if(!w) throw std::logic_error("verify_graph: no site in the neighbourhood of an edge outside the graph");
         r.reason = w->side == ON_BOUNDED_SIDE ? Edge_reason::site_inside : Edge_reason::site_on_boundary;
