@@ -159,6 +159,20 @@ inline double length_of(const Q& squared_length)
   return std::ldexp(n.get_d(), int(last_bit));
 }
 
+// The error of a double against sqrt(squared) in units of the last place of length_of(squared),
+// the double nearest the exact root (0.5 or less: correctly rounded; below 1: faithfully rounded).
+// +infinity for a double that is not finite.
+inline double error_in_ulps(double got, const Q& squared)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!std::isfinite(got)) return inf;
+  const mpf_class ref = precise_sqrt(squared);
+  const double nearest = length_of(squared);
+  const double ulp = std::nextafter(nearest, inf) - nearest;
+  const mpf_class diff(mpf_class(got, 256) - ref, 256);
+  return mpf_class(abs(diff) / mpf_class(ulp, 256), 256).get_d();
+}
+
 // ---------------------------------------------------------------------------
 // Quartiles and the pruning threshold
 // ---------------------------------------------------------------------------

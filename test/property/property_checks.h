@@ -34,12 +34,6 @@ using pg_oracle::Edges;
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
 
-#ifdef CGAL_LINKED_WITH_TBB
-constexpr bool have_parallel = true;
-#else
-constexpr bool have_parallel = false;
-#endif
-
 // The lune parameters checked everywhere; all are exact doubles.
 constexpr std::array<double, 4> betas = {1.0, 1.5, 2.0, 3.0};
 constexpr std::size_t beta_1 = 0, beta_2 = 2;
@@ -47,18 +41,8 @@ constexpr std::size_t beta_1 = 0, beta_2 = 2;
 template <class K, std::size_t D>
 using Kernel_point = std::conditional_t<D == 2, typename K::Point_2, typename K::Point_3>;
 
-template <class K, std::size_t D>
-std::vector<Kernel_point<K, D>> to_kernel(const pg_gen::Points<D>& in)
-{
-  std::vector<Kernel_point<K, D>> out;
-  for (const auto& p : in) {
-    if constexpr (D == 2) out.emplace_back(p[0], p[1]);
-    else out.emplace_back(p[0], p[1], p[2]);
-  }
-  return out;
-}
-
-// Exact conversion of rationals into an exact kernel.
+// Exact conversion of rationals into an exact kernel (double points: to_kernel of
+// property_test_support.h).
 template <class K, std::size_t D>
 std::vector<Kernel_point<K, D>> to_kernel(const pg_gen::Rational_points<D>& in)
 {
@@ -164,10 +148,7 @@ All_graphs library_graphs(const Pts& pts, const std::vector<Beta>& beta_values,
 inline void compare(const std::string& what, const Edges& library, const Edges& oracle,
                     std::vector<std::string>& problems)
 {
-  if (library == oracle) return;
-  problems.push_back(what + ": library " + describe_edges(library) + " oracle " + describe_edges(oracle) +
-                     " missing " + describe_edges(pg_oracle::difference(oracle, library)) + " extra " +
-                     describe_edges(pg_oracle::difference(library, oracle)));
+  compare_edges(what, library, oracle, problems);
 }
 
 inline void compare_all(const std::string& label, const All_graphs& lib, const All_graphs& ora,
@@ -323,16 +304,6 @@ inline std::vector<std::string> default_beta_names()
   std::vector<std::string> v;
   for (double b : betas) v.push_back(beta_label(b));
   return v;
-}
-
-// Fails the current test with the input and the list of problems, if any.
-inline bool report(const std::string& input_description, const std::vector<std::string>& problems)
-{
-  if (problems.empty()) return true;
-  std::string msg = input_description;
-  for (const auto& p : problems) msg += "  problem: " + p + "\n";
-  FAIL_CHECK(msg);
-  return false;
 }
 
 // The kernel-level lune predicate of the traits against the oracle's ball test, on

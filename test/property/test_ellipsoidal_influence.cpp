@@ -76,55 +76,15 @@ using Kdyn = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
 using Seq = CGAL::Sequential_tag;
 using Graph = PG::Ellipsoidal_influence_graph;
 
-using Problems = std::vector<std::string>;
-using Groups = std::vector<std::vector<std::size_t>>;
-
-#ifdef CGAL_LINKED_WITH_TBB
-constexpr bool have_parallel = true;
-#else
-constexpr bool have_parallel = false;
-#endif
-
-constexpr double inf = std::numeric_limits<double>::infinity();
+// The shared plumbing of property_test_support.h (compare_edges: below).
+using pt::Groups, pt::Problems, pt::have_parallel, pt::inf;
+using pt::describe_edges, pt::difference, pt::expect_invalid, pt::guarded, pt::index_name, pt::report, pt::to_kernel;
 
 std::string strictness(bool strict) { return strict ? "strict" : "closed"; }
-
-const char* index_name(PG::Spatial_index s)
-{
-  switch (s) {
-  case PG::Spatial_index::grid: return "grid";
-  case PG::Spatial_index::kd_tree: return "kd_tree";
-  default: return "automatic";
-  }
-}
 
 // ---------------------------------------------------------------------------
 // Points of the kernels under test
 // ---------------------------------------------------------------------------
-
-template <class K>
-struct is_kernel_d : std::false_type {};
-template <class Dim>
-struct is_kernel_d<CGAL::Epick_d<Dim>> : std::true_type {};
-
-template <class K, std::size_t D>
-auto to_kernel(const pg_gen::Points<D>& in)
-{
-  if constexpr (is_kernel_d<K>::value) {
-    std::vector<typename K::Point_d> out;
-    for (const auto& p : in) out.emplace_back(p.begin(), p.end());
-    return out;
-  } else if constexpr (D == 2) {
-    std::vector<typename K::Point_2> out;
-    for (const auto& p : in) out.emplace_back(p[0], p[1]);
-    return out;
-  } else {
-    static_assert(D == 3, "2D and 3D points, or a dD kernel");
-    std::vector<typename K::Point_3> out;
-    for (const auto& p : in) out.emplace_back(p[0], p[1], p[2]);
-    return out;
-  }
-}
 
 // The kernel of the main checks per dimension (Epick; the dynamic-dimension Epick_d in 5D), and
 // the second kernel of the same points (Epeck; the fixed-dimension Epick_d in 5D).
@@ -297,20 +257,10 @@ pg_gen::Named_points<D> esig_input(std::uint64_t seed, std::size_t index)
 // Comparison and reporting helpers
 // ---------------------------------------------------------------------------
 
-std::string describe_edges(const Edges& e) { return pt::describe_edges(e); }
-
-Edges difference(const Edges& a, const Edges& b)
+// The library's edges against the expected ones (the oracle's, or another result's).
+void compare_edges(const std::string& what, const Edges& lib, const Edges& expected, Problems& pr)
 {
-  Edges out;
-  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
-  return out;
-}
-
-void compare_edges(const std::string& what, const Edges& lib, const Edges& ora, Problems& pr)
-{
-  if (lib == ora) return;
-  pr.push_back(what + ": library " + describe_edges(lib) + " expected " + describe_edges(ora) + " missing " +
-               describe_edges(difference(ora, lib)) + " extra " + describe_edges(difference(lib, ora)));
+  pt::compare_edges(what, lib, expected, pr, "expected");
 }
 
 std::string describe_row(const double* x, std::size_t n)
@@ -318,50 +268,6 @@ std::string describe_row(const double* x, std::size_t n)
   std::string s = "[";
   for (std::size_t k = 0; k < n; ++k) s += (k ? " " : "") + pt::format_double(x[k]);
   return s + "]";
-}
-
-bool report(const std::string& description, const Problems& pr)
-{
-  if (pr.empty()) return true;
-  std::string msg = description;
-  for (const auto& p : pr) msg += "  problem: " + p + "\n";
-  FAIL_CHECK(msg);
-  return false;
-}
-
-template <class F>
-void guarded(F&& f, Problems& pr)
-{
-  try {
-    f();
-  } catch (const std::exception& ex) {
-    pr.push_back(std::string("unexpected exception: ") + ex.what());
-  }
-}
-
-// Runs f and expects Invalid_input.
-template <class F>
-void expect_invalid(const std::string& what, F&& f, Problems& pr)
-{
-  try {
-    f();
-    pr.push_back(what + ": no exception, expected Invalid_input");
-  } catch (const PG::Invalid_input&) {
-  } catch (const std::exception& ex) {
-    pr.push_back(what + ": exception other than Invalid_input: " + ex.what());
-  }
-}
-
-// The error of a double against sqrt(squared) in units of the last place of the exact root's
-// double (at most 1: faithfully rounded, which is what Influence_graph documents for radius).
-double error_in_ulps(double got, const Q& squared)
-{
-  if (!std::isfinite(got)) return inf;
-  const mpf_class ref = O::precise_sqrt(squared);
-  const double nearest = O::length_of(squared);
-  const double ulp = std::nextafter(nearest, inf) - nearest;
-  const mpf_class diff(mpf_class(got, 256) - ref, 256);
-  return mpf_class(abs(diff) / mpf_class(ulp, 256), 256).get_d();
 }
 
 // Runs a sweep over generated inputs: `check` returns the problems of one input; stops after 10
@@ -445,7 +351,8 @@ void check_radii(const std::string& what, const PG::Influence_graph& g, const O:
                    std::to_string(o.radius_witness(i, r)) + ")");
       return;
     }
-    const double ulps = error_in_ulps(g.radius[i], r2);
+    // At most one ulp: faithfully rounded, what Influence_graph documents for radius.
+    const double ulps = O::error_in_ulps(g.radius[i], r2);
     if (!(ulps <= 1)) {
       pr.push_back(what + ": radius[" + std::to_string(i) + "] = " + pt::format_double(g.radius[i]) + " is " +
                    pt::format_double(ulps) + " ulps from the exact r_p " + pt::format_double(O::length_of(r2)));
@@ -468,12 +375,7 @@ void compare_ellipsoids(const std::string& what, const Graph& a, const Graph& b,
 // Two results are the same output, bit for bit (concurrency, spatial index, kernel).
 void compare_same(const std::string& what, const Graph& a, const Graph& b, Problems& pr)
 {
-  if (a.edges != b.edges) compare_edges(what + " (edges)", a.edges, b.edges, pr);
-  if (a.is_virtual != b.is_virtual) pr.push_back(what + ": is_virtual differs");
-  if (a.radius != b.radius) pr.push_back(what + ": radius differs");
-  if (a.radius_witness != b.radius_witness) pr.push_back(what + ": radius_witness differs");
-  if (!(a.prune_threshold == b.prune_threshold)) pr.push_back(what + ": prune_threshold differs");
-  if (a.duplicate_groups != b.duplicate_groups) pr.push_back(what + ": duplicate_groups differ");
+  pt::compare_influence_fields(what, a, b, pr, "expected");
   if (a.number_of_points != b.number_of_points || a.r != b.r || a.dimension != b.dimension ||
       a.pca_neighbors != b.pca_neighbors || !(a.minimum_axis_ratio == b.minimum_axis_ratio))
     pr.push_back(what + ": sizes or parameters differ");

@@ -66,28 +66,12 @@ using Cartesian = CGAL::Simple_cartesian<double>;
 using Kd5 = CGAL::Epick_d<CGAL::Dimension_tag<5>>;
 using Kdyn = CGAL::Epick_d<CGAL::Dynamic_dimension_tag>;
 
-using Problems = std::vector<std::string>;
-using Groups = std::vector<std::vector<std::size_t>>;
-
-#ifdef CGAL_LINKED_WITH_TBB
-constexpr bool have_parallel = true;
-#else
-constexpr bool have_parallel = false;
-#endif
-
-constexpr double inf = std::numeric_limits<double>::infinity();
+// The shared plumbing of property_test_support.h.
+using pt::Groups, pt::Problems, pt::have_parallel, pt::inf, pt::index_name;
+using pt::compare_edges, pt::difference, pt::expect_invalid, pt::guarded, pt::report;
 
 const PG::Spatial_index all_indices[] = {PG::Spatial_index::grid, PG::Spatial_index::kd_tree,
                                          PG::Spatial_index::automatic};
-
-const char* index_name(PG::Spatial_index s)
-{
-  switch (s) {
-  case PG::Spatial_index::grid: return "grid";
-  case PG::Spatial_index::kd_tree: return "kd_tree";
-  default: return "automatic";
-  }
-}
 
 std::string strictness(bool strict) { return strict ? "strict" : "closed"; }
 
@@ -95,29 +79,7 @@ std::string strictness(bool strict) { return strict ? "strict" : "closed"; }
 // Points of the kernels under test
 // ---------------------------------------------------------------------------
 
-template <class K>
-struct is_kernel_d : std::false_type {};
-template <class Dim>
-struct is_kernel_d<CGAL::Epick_d<Dim>> : std::true_type {};
-
-template <class K, std::size_t D>
-auto to_kernel(const pg_gen::Points<D>& in)
-{
-  if constexpr (is_kernel_d<K>::value) {
-    std::vector<typename K::Point_d> out;
-    for (const auto& p : in) out.emplace_back(p.begin(), p.end());
-    return out;
-  } else if constexpr (D == 2) {
-    std::vector<typename K::Point_2> out;
-    for (const auto& p : in) out.emplace_back(p[0], p[1]);
-    return out;
-  } else {
-    static_assert(D == 3, "2D and 3D points, or a dD kernel");
-    std::vector<typename K::Point_3> out;
-    for (const auto& p : in) out.emplace_back(p[0], p[1], p[2]);
-    return out;
-  }
-}
+using pt::to_kernel;
 
 Epeck::FT exact_ft(const Q& q)
 {
@@ -270,22 +232,6 @@ pg_gen::Named_points<D> subnormal_input(std::uint64_t seed, std::size_t index)
 // Comparison helpers
 // ---------------------------------------------------------------------------
 
-std::string describe_edges(const Edges& e) { return pt::describe_edges(e); }
-
-Edges difference(const Edges& a, const Edges& b)
-{
-  Edges out;
-  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
-  return out;
-}
-
-void compare_edges(const std::string& what, const Edges& lib, const Edges& ora, Problems& pr)
-{
-  if (lib == ora) return;
-  pr.push_back(what + ": library " + describe_edges(lib) + " oracle " + describe_edges(ora) + " missing " +
-               describe_edges(difference(ora, lib)) + " extra " + describe_edges(difference(lib, ora)));
-}
-
 void check_well_formed(const std::string& what, const Edges& e, std::size_t n, Problems& pr)
 {
   for (std::size_t k = 0; k < e.size(); ++k)
@@ -300,31 +246,6 @@ std::string describe_row(const std::vector<std::size_t>& v)
   std::string s = "[";
   for (std::size_t k = 0; k < v.size(); ++k) s += (k ? " " : "") + std::to_string(v[k]);
   return s + "]";
-}
-
-// Runs f and expects Invalid_input.
-template <class F>
-void expect_invalid(const std::string& what, F&& f, Problems& pr)
-{
-  try {
-    f();
-    pr.push_back(what + ": no exception, expected Invalid_input");
-  } catch (const PG::Invalid_input&) {
-  } catch (const std::exception& ex) {
-    pr.push_back(what + ": exception other than Invalid_input: " + ex.what());
-  }
-}
-
-// The error of a reported radius in units of the last place of the exact root's
-// double (0.5 or less: correctly rounded; below 1: faithfully rounded).
-double radius_error_in_ulps(double got, const Q& squared_radius)
-{
-  if (!std::isfinite(got)) return inf;
-  const mpf_class ref = O::precise_sqrt(squared_radius);
-  const double nearest = O::length_of(squared_radius);
-  const double ulp = std::nextafter(nearest, inf) - nearest;
-  const mpf_class diff(mpf_class(got, 256) - ref, 256);
-  return mpf_class(abs(diff) / mpf_class(ulp, 256), 256).get_d();
 }
 
 // Reported radii are "r_p rounded to double". They are checked against the exact
@@ -358,7 +279,7 @@ std::string& current_input()
 
 void check_radius(double got, const Q& squared_radius, const std::string& what)
 {
-  const double ulps = radius_error_in_ulps(got, squared_radius);
+  const double ulps = O::error_in_ulps(got, squared_radius);
   Radius_tally& rt = radius_tally();
   ++rt.checked;
   if (!(ulps > 1)) return;
@@ -416,12 +337,7 @@ void compare_influence_graph(const std::string& what, const PG::Influence_graph&
 // Two library results must be identical (search structure, concurrency).
 void compare_same(const std::string& what, const PG::Influence_graph& a, const PG::Influence_graph& b, Problems& pr)
 {
-  if (a.edges != b.edges) compare_edges(what + " (edges)", a.edges, b.edges, pr);
-  if (a.is_virtual != b.is_virtual) pr.push_back(what + ": is_virtual differs");
-  if (a.radius != b.radius) pr.push_back(what + ": radius differs");
-  if (a.radius_witness != b.radius_witness) pr.push_back(what + ": radius_witness differs");
-  if (!(a.prune_threshold == b.prune_threshold)) pr.push_back(what + ": prune_threshold differs");
-  if (a.duplicate_groups != b.duplicate_groups) pr.push_back(what + ": duplicate_groups differ");
+  pt::compare_influence_fields(what, a, b, pr);
   if (a.number_of_points != b.number_of_points || a.r != b.r) pr.push_back(what + ": sizes differ");
 }
 
@@ -459,25 +375,6 @@ void compare_lists(const std::string& what, const PG::Nearest_neighbor_lists& l,
                    std::size_t k, Problems& pr)
 {
   compare_rows(what, l, o, k, o.k_nearest_neighbors(k), pr);
-}
-
-bool report(const std::string& description, const Problems& pr)
-{
-  if (pr.empty()) return true;
-  std::string msg = description;
-  for (const auto& p : pr) msg += "  problem: " + p + "\n";
-  FAIL_CHECK(msg);
-  return false;
-}
-
-template <class F>
-void guarded(F&& f, Problems& pr)
-{
-  try {
-    f();
-  } catch (const std::exception& ex) {
-    pr.push_back(std::string("unexpected exception: ") + ex.what());
-  }
 }
 
 // ---------------------------------------------------------------------------

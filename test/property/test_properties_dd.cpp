@@ -77,28 +77,15 @@ template <std::size_t D>
 using Ked = CGAL::Epeck_d<CGAL::Dimension_tag<D>>;
 using Kedyn = CGAL::Epeck_d<CGAL::Dynamic_dimension_tag>;
 
-using Problems = std::vector<std::string>;
-using Groups = std::vector<std::vector<std::size_t>>;
-
-#ifdef CGAL_LINKED_WITH_TBB
-constexpr bool have_parallel = true;
-#else
-constexpr bool have_parallel = false;
-#endif
-
-constexpr double inf = std::numeric_limits<double>::infinity();
+// The shared plumbing of property_test_support.h.
+using pt::Groups, pt::Problems, pt::have_parallel, pt::inf;
+using pt::compare_edges, pt::difference, pt::expect_invalid, pt::report;
 
 // ---------------------------------------------------------------------------
 // Points of the kernels under test
 // ---------------------------------------------------------------------------
 
-template <class K, std::size_t D>
-std::vector<typename K::Point_d> to_kernel(const pg_gen::Points<D>& in)
-{
-  std::vector<typename K::Point_d> out;
-  for (const auto& p : in) out.emplace_back(p.begin(), p.end());
-  return out;
-}
+using pt::to_kernel;
 
 // Exact conversion of rationals (or doubles) into an exact dD kernel.
 template <class K>
@@ -727,21 +714,7 @@ Edges oracle_graph(const O::Oracle& o, const Graph& g)
 // Comparisons
 // ---------------------------------------------------------------------------
 
-Edges difference(const Edges& a, const Edges& b)
-{
-  Edges out;
-  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
-  return out;
-}
-
 bool is_subset(const Edges& a, const Edges& b) { return std::includes(b.begin(), b.end(), a.begin(), a.end()); }
-
-void compare_edges(const std::string& what, const Edges& lib, const Edges& ora, Problems& pr)
-{
-  if (lib == ora) return;
-  pr.push_back(what + ": library " + pt::describe_edges(lib) + " oracle " + pt::describe_edges(ora) + " missing " +
-               pt::describe_edges(difference(ora, lib)) + " extra " + pt::describe_edges(difference(lib, ora)));
-}
 
 void check_well_formed(const std::string& what, const PG::Edge_list& l, std::size_t n, Problems& pr)
 {
@@ -775,27 +748,6 @@ void compare_mst(const std::string& what, const Edges& lib, const Edges& ora, co
            ", oracle " + describe_lengths(o.squared_lengths(ora)) + ")";
   else kind = "minimal (the same exact lengths) but not the tie-break by (length, i, j)";
   compare_edges(what + " [" + kind + "]", lib, ora, pr);
-}
-
-bool report(const std::string& description, const Problems& pr)
-{
-  if (pr.empty()) return true;
-  std::string msg = description;
-  for (const auto& p : pr) msg += "  problem: " + p + "\n";
-  FAIL_CHECK(msg);
-  return false;
-}
-
-template <class F>
-void expect_invalid(const std::string& what, F&& f, Problems& pr)
-{
-  try {
-    f();
-    pr.push_back(what + ": no exception, expected Invalid_input");
-  } catch (const PG::Invalid_input&) {
-  } catch (const std::exception& ex) {
-    pr.push_back(what + ": exception other than Invalid_input: " + ex.what());
-  }
 }
 
 // The nearest centroid neighbours (k = 1 and 3) against the influence oracle, with each search: the
