@@ -453,7 +453,8 @@ private:
       for(int i = 0; i < 3; ++i) facet_ids.push_back(id_of(ch, i));
       for(int i = 0; i < 3; ++i) {
         const Cell n = ch->neighbor(i);
-        if(dt_.is_infinite(n) || !(ch < n)) continue;
+        // (is_infinite() of a cell requires dimension 3; the triangle's own test is the same)
+        if(n->has_vertex(dt_.infinite_vertex()) || !(ch < n)) continue;
         const Point& s = n->vertex(n->index(ch))->point();
         if(Tools::coplanar_cocircular(gt_, ch->vertex(0)->point(), ch->vertex(1)->point(),
                                       ch->vertex(2)->point(), s))
