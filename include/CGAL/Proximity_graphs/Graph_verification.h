@@ -64,8 +64,10 @@ struct Edge_report
   Edge_verdict verdict = Edge_verdict::missing;
   /// the certificate's kind
   Edge_reason reason = Edge_reason::in_graph;
-  /// the edge (for neighbour lists: `j` in the list of `i`)
-  std::size_t i = 0, j = 0;
+  /// the edge's first point (for neighbour lists: the point whose list it is)
+  std::size_t i = 0;
+  /// the edge's second point (for neighbour lists: the entry of the list of `i`)
+  std::size_t j = 0;
   /// the sites of the certificate (see `Edge_reason`)
   std::vector<std::size_t> witnesses;
   /// `not_delaunay`: the exact weights of `witnesses`, as fractions `"p/q"` (or integers), summing to 1
@@ -77,13 +79,20 @@ struct Edge_report
   /// β (v - i).(j - i) - |v - i|^2 and β (v - j).(i - j) - |v - j|^2, both positive inside, both at least 0
   /// and one 0 on the boundary (v = `witnesses[0]`)
   std::vector<std::string> values;
-  /// the length of the edge, and the radii or bounds it is compared with (doubles nearest to the exact values)
+  /// the length of the edge (a double next to the exact value; NaN where it is not reported)
   double length = std::numeric_limits<double>::quiet_NaN();
+  /// what the length is compared with: the radius of `i` (r-SIG, ellipsoidal r-SIG), the radius R
+  /// (unit disk graph), the prune threshold (`virtual_edge`) or the length of the witness edge
+  /// (spanning tree); NaN where none applies
   double radius_i = std::numeric_limits<double>::quiet_NaN();
+  /// the radius of `j` (r-SIG, ellipsoidal r-SIG); NaN where none applies
   double radius_j = std::numeric_limits<double>::quiet_NaN();
-  /// neighbour lists: the position (1-based) of `j` in the candidate's list of `i` (0: not in it) and in the
-  /// true order of all sites by distance from `i` (0: not computed)
-  std::size_t rank = 0, true_rank = 0;
+  /// neighbour lists: the position (1-based) of `j` in the candidate's list of `i` (0: not in it)
+  std::size_t rank = 0;
+  /// neighbour lists: the position of `j` in the true list of `i` (misranked, missing), or for an extra
+  /// entry of the k-nearest-neighbour lists its rank in the order of all sites by distance from `i`
+  /// (0: not computed)
+  std::size_t true_rank = 0;
   /// undirected k-nearest-neighbour graphs: the rank of `i` in the order of all sites by distance from `j`
   /// (`true_rank` is that of `j` from `i`)
   std::size_t reverse_rank = 0;
@@ -95,10 +104,18 @@ What `verify_graph()` found, in numbers.
 */
 struct Verification_summary
 {
-  /// the edges of the candidate as given (repetitions included), and of the true graph
-  std::size_t candidate_edges = 0, true_edges = 0;
-  /// the reports of each verdict
-  std::size_t missing = 0, extra = 0, repeated = 0, misranked = 0;
+  /// the edges of the candidate as given (repetitions included)
+  std::size_t candidate_edges = 0;
+  /// the edges of the true graph (for the Delaunay triangulation: of the Delaunay graph)
+  std::size_t true_edges = 0;
+  /// the reports of verdict `Edge_verdict::missing`
+  std::size_t missing = 0;
+  /// the reports of verdict `Edge_verdict::extra`
+  std::size_t extra = 0;
+  /// the reports of verdict `Edge_verdict::repeated`
+  std::size_t repeated = 0;
+  /// the reports of verdict `Edge_verdict::misranked`
+  std::size_t misranked = 0;
   /// whether the candidate is the true graph; for the Delaunay triangulation: no edge outside the
   /// Delaunay graph and none missing of those in every Delaunay triangulation; for the spanning tree:
   /// a spanning tree of minimum length

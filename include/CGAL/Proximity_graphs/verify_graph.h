@@ -48,6 +48,11 @@ with a point that is a duplicate of a lower index as extra.
 \tparam ConcurrencyTag passed to the construction of the true graph
 \tparam EdgeRange a range of pairs of integers (input indices)
 \tparam OutputIterator an output iterator of `Edge_report`
+\param kind the graph
+\param points the input points, as for the graph's own function
+\param arguments the graph's parameters, as for `make_graph()`
+\param candidate the edge list to check
+\param out receives the differences
 \param np the named parameters of the graph's own function, as for `make_graph()`
 \returns the counts, and whether the candidate equals the true graph
 \throws Invalid_input as the graph's own function, and when a candidate edge has an index out of range
