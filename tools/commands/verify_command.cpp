@@ -61,21 +61,25 @@ std::vector<PG::Edge> read_edges(const std::string& path, std::size_t n)
     ++line;
     const std::size_t hash = s.find('#');
     if(hash != std::string_view::npos) s = s.substr(0, hash);
-    std::vector<std::string_view> tokens;
-    std::size_t k = 0;
+    std::string_view tokens[2];
+    std::size_t count = 0, k = 0;
+    const auto separator = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; };
     while(k < s.size()) {
-      while(k < s.size() && (s[k] == ' ' || s[k] == '\t' || s[k] == '\r' || s[k] == ',')) ++k;
+      while(k < s.size() && separator(s[k])) ++k;
       const std::size_t b = k;
-      while(k < s.size() && !(s[k] == ' ' || s[k] == '\t' || s[k] == '\r' || s[k] == ',')) ++k;
-      if(k > b) tokens.push_back(s.substr(b, k - b));
+      while(k < s.size() && !separator(s[k])) ++k;
+      if(k > b) {
+        if(count < 2) tokens[count] = s.substr(b, k - b);
+        ++count;
+      }
     }
-    if(tokens.empty()) continue;
-    if(tokens.size() != 2)
-      throw Cli_error(name, line, "expected an edge 'i j' (two point indices), got " + std::to_string(tokens.size()) +
-                                    (tokens.size() == 1 ? " value" : " values"));
+    if(count == 0) continue;
+    if(count != 2)
+      throw Cli_error(name, line, "expected an edge 'i j' (two point indices), got " + std::to_string(count) +
+                                    (count == 1 ? " value" : " values"));
     std::size_t v[2];
     for(int t = 0; t < 2; ++t) {
-      const std::string_view x = tokens[std::size_t(t)];
+      const std::string_view x = tokens[t];
       const auto r = std::from_chars(x.data(), x.data() + x.size(), v[t]);
       if(r.ec != std::errc() || r.ptr != x.data() + x.size())
         throw Cli_error(name, line, internal::quoted_token(std::string(x)) + " is not a point index (an integer >= 0)");
