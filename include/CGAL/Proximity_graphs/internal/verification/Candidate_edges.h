@@ -11,6 +11,9 @@
 #include <CGAL/Proximity_graphs/Edge_list.h>
 #include <CGAL/Proximity_graphs/Graph_verification.h>
 #include <CGAL/Proximity_graphs/Invalid_input.h>
+#include <CGAL/Proximity_graphs/internal/algorithms/Edge_sorting.h>
+
+#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -99,7 +102,7 @@ inline std::vector<Edge> undirected_site_edges(const std::vector<Edge>& candidat
   for(const Edge& e : candidate)
     if(keep_site_edge(e, sites, false, reports))
       edges.emplace_back((std::min)(e.first, e.second), (std::max)(e.first, e.second));
-  if(!std::is_sorted(edges.begin(), edges.end())) std::sort(edges.begin(), edges.end());
+  if(!std::is_sorted(edges.begin(), edges.end())) sort_input_edges_in_place<CGAL::Sequential_tag>(edges, sites.size());
   // In place: each pair once, a repeated pair reported once.
   std::size_t kept = 0;
   for(std::size_t e = 0; e < edges.size(); ++e) {

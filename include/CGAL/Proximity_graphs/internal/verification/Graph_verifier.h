@@ -223,7 +223,7 @@ std::vector<Edge_report> verify_graph(Graph_kind kind, const PointRange& points,
   } else if(kind == Graph_kind::minimum_spanning_tree) {
     std::vector<Edge> given;
     for(const Edge& e : candidate) given.emplace_back((std::min)(e.first, e.second), (std::max)(e.first, e.second));
-    std::sort(given.begin(), given.end());
+    sort_input_edges_in_place<CGAL::Sequential_tag>(given, n);
     summary.true_edges = truth.edges->size();
     if(given == *truth.edges) {
       summary.components = truth.edges->empty() ? (n > 0 ? 1 : 0) : 1;
