@@ -83,6 +83,14 @@ inline bool decimal_at_least_one(std::string_view token)
 
 } // namespace internal
 
+// The shortest decimal that reads back as the same double (the inverse of parse_double()).
+inline std::string shortest_decimal(double x)
+{
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
+}
+
 // Parses the whole of `token` as a double (nearest IEEE double). Accepts an optional leading '+'.
 // "nan", "inf" and "infinity" (any case) are recognised and reported as not finite; a value whose
 // magnitude rounds to infinity is out of range; values below the smallest subnormal round to zero.

@@ -30,7 +30,6 @@
 
 #include <CGAL/tags.h>
 
-#include <charconv>
 #include <cstdio>
 #include <string>
 #include <string_view>
@@ -209,14 +208,6 @@ PG::Training_graph_options graph_options(const Training_options& o)
                   list + ")");
 }
 
-// The shortest decimal that reads back as the same double.
-std::string shortest(double x)
-{
-  char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, r.ptr);
-}
-
 // The kept rows as CSV, the label in its column of the input; a header row when the input named its
 // columns.
 void write_csv(const std::string& path, const Labelled_table& t, const std::vector<std::size_t>& rows)
@@ -238,7 +229,7 @@ void write_csv(const std::string& path, const Labelled_table& t, const std::vect
   if(t.has_column_names) row_of(t.feature_names, t.label_name);
   std::vector<std::string> values(t.dimension);
   for(std::size_t i : rows) {
-    for(std::size_t k = 0; k < t.dimension; ++k) values[k] = shortest(t.row(i)[k]);
+    for(std::size_t k = 0; k < t.dimension; ++k) values[k] = shortest_decimal(t.row(i)[k]);
     row_of(values, t.labels[i]);
   }
   write_output(path, [&](Writer& w) { w << text; });

@@ -29,7 +29,6 @@
 
 #include <unistd.h>
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -42,13 +41,6 @@ namespace pg_cli {
 namespace {
 
 const char* const program = "proximity_graph";
-
-std::string json_number(double v)
-{
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
 
 std::string plural(std::size_t n, const char* one, const char* many)
 {
@@ -89,20 +81,8 @@ struct Built_graph
 template <class Point, class FT>
 Built_graph build_graph(const std::vector<Point>& points, const FT& beta, const FT& radius, const Graph_command_line& o)
 {
-  PG::Graph_arguments<FT> a;
-  a.neighborhood = o.closed ? PG::Neighborhood::closed : PG::Neighborhood::open;
-  a.beta = beta;
-  a.r = o.r;
-  if(o.prune) a.prune_factor = o.prune_factor;
-  a.strict = o.strict;
-  a.pca_neighbors = o.pca_neighbors;
-  a.minimum_axis_ratio = o.axis_ratio;
-  a.radius = radius;
-  a.k = o.k;
-  if(o.mutual) a.symmetry = PG::Knn_graph_kind::mutual;
-  else if(o.symmetric) a.symmetry = PG::Knn_graph_kind::symmetric;
-  const auto np = PG::parameters::duplicates(o.reject_duplicates ? PG::Duplicates_policy::reject
-                                                                 : PG::Duplicates_policy::merge);
+  const PG::Graph_arguments<FT> a = graph_arguments(o, beta, radius);
+  const auto np = duplicates_parameter(o);
   PG::Any_graph g = PG::make_graph<CGAL::Parallel_if_available_tag>(o.graph->kind, points, a, np);
   return std::visit([](auto&& graph) { return Built_graph(std::move(graph)); }, std::move(g));
 }
@@ -124,10 +104,10 @@ void report_notes(const Graph_command_line& o, const Built_graph& result, const 
                      where(raw.line_of(g0[1]), g0[1]) + " repeats " + where(raw.line_of(g0[0]), g0[0]) + ")");
   }
   if(o.prune) {
-    std::string msg = std::string(program) + ": note: --prune " + json_number(o.prune_factor) + ": ";
+    std::string msg = std::string(program) + ": note: --prune " + shortest_decimal(o.prune_factor) + ": ";
     if(std::isfinite(result.prune_threshold))
       msg += plural(n_virtual, "edge", "edges") + " of " + std::to_string(result.edges.size()) +
-             (n_virtual == 1 ? " is" : " are") + " at least " + json_number(result.prune_threshold) +
+             (n_virtual == 1 ? " is" : " are") + " at least " + shortest_decimal(result.prune_threshold) +
              " long and virtual";
     else
       msg += "no edges to prune";
@@ -144,20 +124,20 @@ std::vector<std::pair<std::string, std::string>> json_parameters(const Graph_com
 {
   std::vector<std::pair<std::string, std::string>> p;
   if(o.takes(PG::graph_parameter_beta)) {
-    p.emplace_back("beta", json_number(beta.approximation));
+    p.emplace_back("beta", shortest_decimal(beta.approximation));
     if(o.exact_input) p.emplace_back("beta_exact", json_string(beta.exact_text));
   }
   if(o.takes(PG::graph_parameter_neighborhood)) p.emplace_back("neighborhood", o.closed ? "\"closed\"" : "\"open\"");
   if(o.takes(PG::graph_parameter_r)) {
     p.emplace_back("r", std::to_string(o.r));
-    p.emplace_back("prune", o.prune ? json_number(o.prune_factor) : std::string("null"));
+    p.emplace_back("prune", o.prune ? shortest_decimal(o.prune_factor) : std::string("null"));
   }
   if(o.takes(PG::graph_parameter_ellipsoid)) {
     p.emplace_back("k_pca", std::to_string(o.pca_neighbors));
-    p.emplace_back("axis_ratio", json_number(o.axis_ratio));
+    p.emplace_back("axis_ratio", shortest_decimal(o.axis_ratio));
   }
   if(o.takes(PG::graph_parameter_radius)) {
-    p.emplace_back("radius", json_number(radius.approximation));
+    p.emplace_back("radius", shortest_decimal(radius.approximation));
     if(o.exact_input) p.emplace_back("radius_exact", json_string(radius.exact_text));
   }
   if(o.takes(PG::graph_parameter_strict)) p.emplace_back("strict", o.strict ? "true" : "false");

@@ -6,7 +6,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The inputs of the graph commands and of `verify`: the points, read from a text, PLY or OFF file
-// and made into Point_2, Point_3 or Point_d of the chosen kernel, and the real-valued options.
+// and made into Point_2, Point_3 or Point_d of the chosen kernel, the real-valued options, and the
+// graph's arguments.
 
 #ifndef PROXIMITY_GRAPH_TOOLS_COMMANDS_GRAPH_POINTS_H
 #define PROXIMITY_GRAPH_TOOLS_COMMANDS_GRAPH_POINTS_H
@@ -18,6 +19,9 @@
 #include "mesh_file_reader.h"
 #include "point_reader.h"
 #include "progress.h"
+
+#include <CGAL/Proximity_graphs/make_graph.h>
+#include <CGAL/Proximity_graphs/parameters.h>
 
 #include <string>
 #include <utility>
@@ -85,6 +89,31 @@ std::pair<Real_parameter<FT>, Real_parameter<FT>> real_parameters(const Graph_co
                                          [](const FT& r) { return r > FT(0) ? std::string() : std::string("must be positive"); })
       : Real_parameter<FT>{FT(1), 1.0, "1"};
   return {beta, radius};
+}
+
+// The graph's arguments as the command line gives them (beta and radius already read).
+template <class FT>
+PG::Graph_arguments<FT> graph_arguments(const Graph_command_line& o, const FT& beta, const FT& radius)
+{
+  PG::Graph_arguments<FT> a;
+  a.neighborhood = o.closed ? PG::Neighborhood::closed : PG::Neighborhood::open;
+  a.beta = beta;
+  a.r = o.r;
+  if(o.prune) a.prune_factor = o.prune_factor;
+  a.strict = o.strict;
+  a.pca_neighbors = o.pca_neighbors;
+  a.minimum_axis_ratio = o.axis_ratio;
+  a.radius = radius;
+  a.k = o.k;
+  if(o.mutual) a.symmetry = PG::Knn_graph_kind::mutual;
+  else if(o.symmetric) a.symmetry = PG::Knn_graph_kind::symmetric;
+  return a;
+}
+
+// The named parameter of --duplicates.
+inline auto duplicates_parameter(const Graph_command_line& o)
+{
+  return PG::parameters::duplicates(o.reject_duplicates ? PG::Duplicates_policy::reject : PG::Duplicates_policy::merge);
 }
 
 } // namespace pg_cli

@@ -37,33 +37,22 @@ namespace {
 
 const char* const program = "proximity_graph";
 
-std::string number_text(double v)
-{
-  char buf[64];
-  if(v == 0.0) v = 0.0;
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
-}
-
 // The candidate: one edge "i j" per line (white space or a comma between the indices); '#' starts
 // a comment; blank lines are ignored. Every index must name a point.
 std::vector<PG::Edge> read_edges(const std::string& path, std::size_t n)
 {
   const std::string name = display_name(path);
   Input_text text(path);
-  const std::string_view all = text.view();
+  Line_cursor lines(text.view());
   std::vector<PG::Edge> edges;
-  std::size_t line = 0, start = 0;
-  while(start < all.size()) {
-    const std::size_t end = std::min(all.find('\n', start), all.size());
-    std::string_view s = all.substr(start, end - start);
-    start = end + 1;
-    ++line;
+  std::string_view s;
+  while(lines.next(s)) {
+    const std::size_t line = lines.number();
     const std::size_t hash = s.find('#');
     if(hash != std::string_view::npos) s = s.substr(0, hash);
     std::string_view tokens[2];
     std::size_t count = 0, k = 0;
-    const auto separator = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; };
+    const auto separator = [](char c) { return c == ' ' || c == '\t' || c == ','; };
     while(k < s.size()) {
       while(k < s.size() && separator(s[k])) ++k;
       const std::size_t b = k;
@@ -172,12 +161,12 @@ std::string reason_text(const PG::Edge_report& r, const Graph_command_line& o)
     return s + " lift below the segment at t = " + r.segment_parameter;
   }
   case PG::Edge_reason::beyond_radii:
-    return "length " + number_text(r.length) + cmp + number_text(r.radius_i) + " + " + number_text(r.radius_j) +
+    return "length " + shortest_decimal(r.length) + cmp + shortest_decimal(r.radius_i) + " + " + shortest_decimal(r.radius_j) +
            (kind == PG::Graph_kind::ellipsoidal_sphere_of_influence ? " (radii of the ellipsoids toward each other)"
                                                                      : " (radii of influence)");
-  case PG::Edge_reason::beyond_radius: return "length " + number_text(r.length) + cmp + number_text(r.radius_i) + " (R)";
+  case PG::Edge_reason::beyond_radius: return "length " + shortest_decimal(r.length) + cmp + shortest_decimal(r.radius_i) + " (R)";
   case PG::Edge_reason::virtual_edge:
-    return "virtual: length " + number_text(r.length) + " >= " + number_text(r.radius_i) + " (prune threshold)";
+    return "virtual: length " + shortest_decimal(r.length) + " >= " + shortest_decimal(r.radius_i) + " (prune threshold)";
   case PG::Edge_reason::not_nearest:
     if(lists && kind == PG::Graph_kind::k_nearest_neighbors)
       return "rank " + std::to_string(r.rank) + ", true rank " + std::to_string(r.true_rank) + " (nearer: " +
@@ -193,10 +182,10 @@ std::string reason_text(const PG::Edge_report& r, const Graph_command_line& o)
     return "duplicate point: the graph uses the lowest index of coincident points (" + s + ")";
   }
   case PG::Edge_reason::in_no_minimum_tree:
-    return "length " + number_text(r.length) + " > " + number_text(r.radius_i) + " of " + list_text(r.witnesses) +
+    return "length " + shortest_decimal(r.length) + " > " + shortest_decimal(r.radius_i) + " of " + list_text(r.witnesses) +
            ", the longest edge of the minimum tree's path between its ends: in no minimum tree";
   case PG::Edge_reason::heavier_edge:
-    return "length " + number_text(r.length) + " > " + number_text(r.radius_i) + " of " + list_text(r.witnesses) +
+    return "length " + shortest_decimal(r.length) + " > " + shortest_decimal(r.radius_i) + " of " + list_text(r.witnesses) +
            ", an edge of the minimum tree that replaces it";
   case PG::Edge_reason::closes_cycle: return "closes a cycle of the edges before it";
   case PG::Edge_reason::in_graph: break;
@@ -265,20 +254,8 @@ int run_verify(const Graph_command_line& o, const Raw_points<Number>& raw, const
   const std::size_t n = raw.size();
   const std::vector<PG::Edge> candidate = read_edges(o.edges_input, n);
   const auto points = make_points<K, Dim>(raw);
-  PG::Graph_arguments<typename K::FT> a;
-  a.neighborhood = o.closed ? PG::Neighborhood::closed : PG::Neighborhood::open;
-  a.beta = beta.value;
-  a.r = o.r;
-  if(o.prune) a.prune_factor = o.prune_factor;
-  a.strict = o.strict;
-  a.pca_neighbors = o.pca_neighbors;
-  a.minimum_axis_ratio = o.axis_ratio;
-  a.radius = radius.value;
-  a.k = o.k;
-  if(o.mutual) a.symmetry = PG::Knn_graph_kind::mutual;
-  else if(o.symmetric) a.symmetry = PG::Knn_graph_kind::symmetric;
-  const auto np =
-    PG::parameters::duplicates(o.reject_duplicates ? PG::Duplicates_policy::reject : PG::Duplicates_policy::merge);
+  const PG::Graph_arguments<typename K::FT> a = graph_arguments(o, beta.value, radius.value);
+  const auto np = duplicates_parameter(o);
   progress.phase(("verifying the " + o.graph_name + " graph").c_str());
   std::vector<PG::Edge_report> reports;
   PG::Verification_summary s;
