@@ -7,7 +7,8 @@ set -euo pipefail
 root_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${BUILD_DIR:-$root_dir/build}
 packages=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
-          catch2 libtbb-dev python3 clang-14 libfuzzer-14-dev libclang-rt-14-dev doxygen ${EXTRA_PACKAGES:-})
+          catch2 libtbb-dev python3 clang-14 libfuzzer-14-dev libclang-rt-14-dev doxygen
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy ${EXTRA_PACKAGES:-})
 
 missing=()
 for p in "${packages[@]}"; do
