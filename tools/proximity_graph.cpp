@@ -55,7 +55,9 @@ std::string overview()
          graph_commands_overview() + "\n" + verify_command_overview() + "\n" + classification_commands_overview() + "\n" +
          surface_commands_overview() +
          "\n"
-         "Every command takes -q, --quiet (no notes or progress on stderr) and -h, --help.\n"
+         "Every command takes -q, --quiet (no notes or progress on stderr), --threads N\n"
+         "(worker threads: 0 = all cores, the default; 1 = sequential; the output is the\n"
+         "same for any N) and -h, --help.\n"
          "Exit status: 0 on success (verify: 1 when the edges differ), 2 on error.\n"
          "Errors are reported on stderr as 'INPUT:LINE: message', or 'proximity_graph:\n"
          "message' when no line applies.\n"

@@ -20,8 +20,10 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 #endif
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -37,14 +39,16 @@ namespace {
 typedef py::array_t<double, py::array::c_style> Double_array;
 typedef py::array_t<std::int64_t, py::array::c_style> Index_array;
 
-// Caps the worker threads of the library's parallel loops for one call (0: all cores).
+// Caps the worker threads of the library's parallel loops for one call (0: all cores). A cap
+// above the number of cores changes nothing but TBB's memory, which grows with it: the cores bound it.
 class Thread_limit
 {
 public:
   explicit Thread_limit(std::size_t threads)
   {
 #ifdef CGAL_LINKED_WITH_TBB
-    if(threads > 0) control_.emplace(tbb::global_control::max_allowed_parallelism, threads);
+    const std::size_t cores = std::size_t((std::max)(1, tbb::this_task_arena::max_concurrency()));
+    if(threads > 0) control_.emplace(tbb::global_control::max_allowed_parallelism, (std::min)(threads, cores));
 #else
     (void)threads;
 #endif
@@ -159,41 +163,11 @@ py::dict graph_result(Graph_data&& g)
   return r;
 }
 
-const char* verdict_name(PG::Edge_verdict v)
-{
-  switch(v) {
-  case PG::Edge_verdict::missing: return "missing";
-  case PG::Edge_verdict::extra: return "extra";
-  case PG::Edge_verdict::repeated: return "repeated";
-  case PG::Edge_verdict::misranked: return "misranked";
-  }
-  return "missing";
-}
-
-const char* reason_name(PG::Edge_reason r)
-{
-  switch(r) {
-  case PG::Edge_reason::in_graph: return "in_graph";
-  case PG::Edge_reason::site_inside: return "site_inside";
-  case PG::Edge_reason::site_on_boundary: return "site_on_boundary";
-  case PG::Edge_reason::not_delaunay: return "not_delaunay";
-  case PG::Edge_reason::beyond_radii: return "beyond_radii";
-  case PG::Edge_reason::beyond_radius: return "beyond_radius";
-  case PG::Edge_reason::virtual_edge: return "virtual_edge";
-  case PG::Edge_reason::not_nearest: return "not_nearest";
-  case PG::Edge_reason::duplicate_point: return "duplicate_point";
-  case PG::Edge_reason::in_no_minimum_tree: return "in_no_minimum_tree";
-  case PG::Edge_reason::heavier_edge: return "heavier_edge";
-  case PG::Edge_reason::closes_cycle: return "closes_cycle";
-  }
-  return "in_graph";
-}
-
 py::dict report_dict(const PG::Edge_report& e)
 {
   py::dict d;
-  d["verdict"] = verdict_name(e.verdict);
-  d["reason"] = reason_name(e.reason);
+  d["verdict"] = PG::edge_verdict_name(e.verdict);
+  d["reason"] = PG::edge_reason_name(e.reason);
   d["i"] = e.i;
   d["j"] = e.j;
   d["witnesses"] = py::cast(e.witnesses);

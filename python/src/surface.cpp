@@ -76,28 +76,6 @@ PG::Point_set_surface_options options_of(const Surface_settings& s)
   return o;
 }
 
-const char* fit_name(PG::Surface_fit f)
-{
-  switch(f) {
-  case PG::Surface_fit::plane: return "plane";
-  case PG::Surface_fit::line: return "line";
-  case PG::Surface_fit::point: return "point";
-  }
-  return "plane";
-}
-
-const char* status_name(PG::Projection_status s)
-{
-  switch(s) {
-  case PG::Projection_status::converged: return "converged";
-  case PG::Projection_status::outside_domain: return "outside-domain";
-  case PG::Projection_status::no_support: return "no-support";
-  case PG::Projection_status::outside_boundary: return "outside-boundary";
-  case PG::Projection_status::no_convergence: return "no-convergence";
-  }
-  return "no-convergence";
-}
-
 } // namespace
 
 struct Surface::Impl
@@ -183,7 +161,7 @@ Evaluations Surface::evaluate(const double* x, std::size_t m, bool parallel) con
     e.sampling_radius[i] = v.sampling_radius;
     e.nearest_distance[i] = v.nearest_distance;
     e.support[i] = std::int64_t(v.support);
-    e.fit[i] = fit_name(v.fit);
+    e.fit[i] = PG::surface_fit_name(v.fit);
     e.inside[i] = v.inside;
   });
   return e;
@@ -202,7 +180,7 @@ Projections Surface::project(const double* x, std::size_t m, std::size_t max_ite
       impl_->surface->projection(Point_3(c[0], c[1], c[2]), max_iterations, tolerance);
     if(p.point)
       for(int k = 0; k < 3; ++k) r.points[3 * i + k] = (*p.point)[k];
-    r.status[i] = status_name(p.status);
+    r.status[i] = PG::projection_status_name(p.status);
     r.evaluations[i] = std::int64_t(p.evaluations);
   });
   return r;

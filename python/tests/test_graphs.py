@@ -130,7 +130,8 @@ def test_big_integers_are_exact():
 def test_concurrency_and_threads_give_the_same_graph():
     points = read_points("linked_rings_3d.txt")
     a = pg.gabriel_graph(points, concurrency="sequential")
-    for kw in ({}, {"threads": 1}, {"threads": 2}, {"concurrency": "parallel", "threads": 0}):
+    # (a cap far above the cores is the cores: it must not make TBB reserve memory per thread)
+    for kw in ({}, {"threads": 1}, {"threads": 2}, {"concurrency": "parallel", "threads": 0}, {"threads": 10 ** 8}):
         np.testing.assert_array_equal(pg.gabriel_graph(points, **kw), a)
     s = pg.r_sphere_of_influence_graph(points, 3, concurrency="sequential")
     p = pg.r_sphere_of_influence_graph(points, 3, threads=2)

@@ -31,9 +31,11 @@ namespace pg_cli {
 // column index as a sentinel) from wrapping around.
 constexpr std::size_t largest_count = (std::size_t(1) << 30) - 2;
 
-// A count of the graph commands (--k, --r): decimal digits, optionally after '+', at least 1.
-inline std::size_t parse_count(const char* option, const std::string& text)
+// A count of the graph commands (--k, --r): decimal digits, optionally after '+', at least 1 (at
+// least 0 with `allow_zero`).
+inline std::size_t parse_count(const char* option, const std::string& text, bool allow_zero = false)
 {
+  const std::string requirement = allow_zero ? "an integer >= 0" : "an integer >= 1";
   std::string_view t = text;
   if(!t.empty() && t[0] == '+') t.remove_prefix(1);
   const bool digits = !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -41,16 +43,17 @@ inline std::size_t parse_count(const char* option, const std::string& text)
     double v;
     const Parse_status st = parse_double(text, v);
     if(st == Parse_status::ok || st == Parse_status::out_of_range)
-      throw Cli_error(std::string(option) + " must be an integer >= 1, got " + internal::quoted_token(text));
+      throw Cli_error(std::string(option) + " must be " + requirement + ", got " + internal::quoted_token(text));
     throw Cli_error(std::string(option) + " " + internal::quoted_token(text) + " " + parse_status_message(st) +
-                    " (it must be an integer >= 1)");
+                    " (it must be " + requirement + ")");
   }
   std::size_t v = 0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if(r.ec != std::errc() || r.ptr != t.data() + t.size() || v > largest_count)
     throw Cli_error(std::string(option) + " " + internal::quoted_token(text) + " is too large (at most " +
                     std::to_string(largest_count) + ")");
-  if(v == 0) throw Cli_error(std::string(option) + " must be an integer >= 1, got " + internal::quoted_token(text));
+  if(v == 0 && !allow_zero)
+    throw Cli_error(std::string(option) + " must be " + requirement + ", got " + internal::quoted_token(text));
   return v;
 }
 

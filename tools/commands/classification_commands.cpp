@@ -18,6 +18,7 @@
 #include "number_parsing.h"
 #include "output_file.h"
 #include "table_reader.h"
+#include "thread_limit.h"
 
 #include <CGAL/Epick_d.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -61,6 +62,7 @@ struct Training_options
   Table_options table;
   std::vector<std::string> inputs;
   bool quiet = false;
+  std::size_t threads = 0;        // --threads (0: all cores)
 };
 
 Command command_of(std::string_view name)
@@ -143,6 +145,7 @@ const std::vector<Option>& options_of(Command c)
     {"--label-column", nullptr, "N", "the label column, 0-based (default: the last)"},
     {"--label-name", nullptr, "NAME", "the label column by its header name"},
     {"--input-format", nullptr, "csv|arff", "instead of recognising the format"},
+    threads_option(),
     {"--quiet", "-q", nullptr, "no summary on stderr"},
   };
   static const auto with_table = [](std::vector<Option> own) {
@@ -174,7 +177,8 @@ Training_options parse_arguments(int argc, char** argv)
       if(v == "csv") o.table.format = Table_format::csv;
       else if(v == "arff") o.table.format = Table_format::arff;
       else throw Cli_error("--input-format must be csv or arff, got " + internal::quoted_token(v));
-    } else if(a == "--quiet") o.quiet = true;
+    } else if(a == "--threads") o.threads = parse_thread_count(v, Option_syntax::separate);
+    else if(a == "--quiet") o.quiet = true;
   });
   const std::size_t wanted = o.command == Command::classify ? 2 : 1;
   if(o.inputs.size() != wanted)
@@ -354,6 +358,7 @@ bool is_classification_command(std::string_view name)
 int run_classification_command(int argc, char** argv)
 {
   const Training_options o = parse_arguments(argc, argv);
+  const Thread_limit thread_limit(o.threads);
   if(o.command != Command::classify && o.graph != "wilson") graph_options(o); // unknown graph: before reading
   const Labelled_table train = read_training_table(o.inputs[0], o.table);
   try {

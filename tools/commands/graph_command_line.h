@@ -18,6 +18,7 @@
 #include "commands/graph_options.h"
 #include "number_parsing.h"
 #include "point_reader.h"
+#include "thread_limit.h"
 
 #include <CGAL/Proximity_graphs/graph_kinds.h>
 
@@ -55,6 +56,7 @@ struct Graph_command_line
   Format format = Format::edges;
   std::string output;                     // empty: standard output
   bool quiet = false;
+  std::size_t threads = 0;                // --threads (0: all cores)
 
   bool has(const char* option) const
   {
@@ -130,7 +132,7 @@ inline const std::vector<Option>& verify_command_options()
 inline Graph_command_line parse_graph_command_line(int argc, char** argv, bool verify = false)
 {
   Graph_command_line o;
-  std::string r_text, k_text, prune_text, k_pca_text, axis_ratio_text;
+  std::string r_text, k_text, prune_text, k_pca_text, axis_ratio_text, threads_text;
   bool have_format = false;
   const std::vector<std::string> positional = parse_options(
     argc, argv, verify ? 2 : 1, verify ? verify_command_options() : graph_command_options(), Option_syntax::attached,
@@ -153,6 +155,7 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv, bool v
       else if(name == "--exact-input") o.exact_input = true;
       else if(name == "--exact-values") o.exact_values = true;
       else if(name == "--quiet") o.quiet = true;
+      else if(name == "--threads") threads_text = value;
       else if(name == "--output") o.output = value;
       else if(name == "--duplicates") {
         if(value == "merge") o.reject_duplicates = false;
@@ -236,6 +239,7 @@ inline Graph_command_line parse_graph_command_line(int argc, char** argv, bool v
     o.prune_factor = f + 0.0;   // -0 is 0
   }
   if(o.show_virtual && !o.prune) throw Cli_error("option '--virtual' needs --prune F (only pruning makes virtual edges)");
+  if(!threads_text.empty()) o.threads = parse_thread_count(threads_text, Option_syntax::attached);
   return o;
 }
 

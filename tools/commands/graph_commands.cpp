@@ -20,6 +20,7 @@
 #include "output_writers.h"
 #include "point_reader.h"
 #include "progress.h"
+#include "thread_limit.h"
 
 #include <CGAL/Proximity_graphs/duplicate_points.h>
 #include <CGAL/Proximity_graphs/graph_kinds.h>
@@ -266,6 +267,7 @@ bool is_graph_command(std::string_view name) { return PG::find_graph_kind(name) 
 int run_graph_command(int argc, char** argv)
 {
   const Graph_command_line o = parse_graph_command_line(argc, argv);
+  const Thread_limit thread_limit(o.threads);
   Progress progress(program, !o.quiet);
   if(o.exact_input) return run<Exact_kernel, Exact_coordinate>(o, Exact_parser(), progress);
   return run<Inexact_kernel, double>(o, Double_parser(), progress);

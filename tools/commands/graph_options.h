@@ -14,6 +14,7 @@
 
 #include "cli/arguments.h"
 #include "point_reader.h"
+#include "thread_limit.h"
 
 #include <CGAL/Proximity_graphs/graph_kinds.h>
 
@@ -76,6 +77,7 @@ inline const std::vector<Option>& graph_command_options()
      "output format (default: edges, or from the extension\n.ply, .svg or .json of the -o file)"},
     {"--output", "-o", "FILE",
      "write to FILE instead of standard output ('-'); FILE\nis replaced only when the output is complete"},
+    threads_option(),
     {"--quiet", "-q", nullptr, "no notes or progress on stderr (errors are still shown)"},
   };
   return options;

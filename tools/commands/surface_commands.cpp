@@ -9,7 +9,9 @@
 // cloud is a point file (three numbers per line, or six: the point and an oriented normal) or the
 // vertices of a PLY/OFF file; the queries are point files (six numbers per line for rays). One
 // output line per query line, in the order of the input; where the surface is not defined at a
-// query (no plane fits the cloud there) the line is nan and a warning names the query's line.
+// query (no plane fits the cloud there) the line is nan and a warning names the query's line. The
+// queries are answered in parallel, each into a slot of its own, and written in their order: the
+// output is the same for any number of threads.
 
 #include "commands/surface_commands.h"
 
@@ -22,6 +24,7 @@
 #include "output_writers.h"
 #include "point_reader.h"
 #include "progress.h"
+#include "thread_limit.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -30,12 +33,20 @@
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 #include <CGAL/Proximity_graphs/mesh_point_set_surface.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -63,6 +74,7 @@ struct Surface_command_options
   std::string output;
   bool quiet = false;
   bool status = false; // project: append the status word to each line
+  std::size_t threads = 0; // --threads (0: all cores)
 };
 
 const std::pair<const char*, Command> command_names[] = {
@@ -96,6 +108,7 @@ const std::vector<Option>& options_of(Command c)
   };
   static const std::vector<Option> output = {{"--output", "-o", "FILE", "write to FILE instead of standard output"}};
   static const std::vector<Option> mesh_output = {{"--output", "-o", "FILE", "the mesh file, .off or .ply (required)"}};
+  static const std::vector<Option> threads = {threads_option()};
   static const std::vector<Option> quiet = {{"--quiet", "-q", nullptr, "no progress or summary on stderr"}};
   static const std::vector<Option> status = {
     {"--status", nullptr, nullptr,
@@ -107,9 +120,9 @@ const std::vector<Option>& options_of(Command c)
     for(const auto& p : parts) all.insert(all.end(), p.begin(), p.end());
     return all;
   };
-  static const std::vector<Option> queries = joined({surface, output, quiet_queries}),
-                                   projections = joined({surface, status, output, quiet_queries}),
-                                   meshing = joined({surface, mesh, mesh_output, quiet});
+  static const std::vector<Option> queries = joined({surface, output, threads, quiet_queries}),
+                                   projections = joined({surface, status, output, threads, quiet_queries}),
+                                   meshing = joined({surface, mesh, mesh_output, threads, quiet});
   return c == Command::mesh ? meshing : (c == Command::project ? projections : queries);
 }
 
@@ -153,6 +166,7 @@ Surface_command_options parse_arguments(int argc, char** argv)
       o.max_vertices = std::size_t(n);
     }
     else if(a == "--output") o.output = v;
+    else if(a == "--threads") o.threads = parse_thread_count(v, Option_syntax::separate);
     else if(a == "--quiet") o.quiet = true;
     else if(a == "--status") o.status = true;
   });
@@ -280,16 +294,57 @@ void write_point(Writer& w, const std::optional<Point_3>& p, const char* status 
   w << '\n';
 }
 
-const char* status_word(PG::Projection_status s)
+// What one query gives, kept until the query's line is written: f (evaluate), the point found
+// (project, intersect), how the projection ended, and how the weighted points spread where no
+// plane fits them (for the warnings).
+struct Answer
 {
-  switch(s) {
-    case PG::Projection_status::converged: return "converged";
-    case PG::Projection_status::outside_domain: return "outside-domain";
-    case PG::Projection_status::no_support: return "no-support";
-    case PG::Projection_status::outside_boundary: return "outside-boundary";
-    case PG::Projection_status::no_convergence: return "no-convergence";
+  double value = 0;
+  std::optional<Point_3> point;
+  PG::Projection_status status = PG::Projection_status::converged;
+  PG::Surface_fit fit = PG::Surface_fit::plane;
+};
+
+// Answers the query at c (x y z, and for a ray dx dy dz): the surface's const queries may run
+// from several threads at once.
+Answer answer(Command command, const Surface& surface, const double* c)
+{
+  const Point_3 x(c[0], c[1], c[2]);
+  Answer a;
+  if(command == Command::evaluate) {
+    const Surface::Evaluation e = surface.evaluate(x);
+    a.value = e.value;
+    a.fit = e.fit;
+  } else if(command == Command::project) {
+    const Surface::Projection p = surface.projection(x);
+    a.point = p.point;
+    a.status = p.status;
+    a.fit = p.fit;
+  } else {
+    // (not a Ray_3: its second point would lose a direction much shorter than the source's coordinates)
+    a.point = surface.intersect(x, Vector_3(c[3], c[4], c[5]));
   }
-  return "";
+  return a;
+}
+
+// The queries are answered a block at a time, in parallel within the block, and each block is
+// written, warnings included, in query order before the next is answered: the memory stays bounded
+// however many queries there are. The chunks are small since queries cost very unevenly (a
+// projection takes up to 50 evaluations of f, one outside its domain none).
+constexpr std::size_t query_block = 8192;
+constexpr std::size_t query_grain = 16;
+
+// Calls f(begin, end) on chunks covering [0, n): TBB's, split no finer than query_grain items, or
+// without TBB one call. (The library's loop of this kind is internal to it: tools may not use it.)
+template <class F>
+void for_each_query_chunk(std::size_t n, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, query_grain),
+                    [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+#else
+  if(n > 0) f(std::size_t(0), n);
+#endif
 }
 
 int run_queries(const Surface_command_options& o, const Surface& surface, Progress& progress)
@@ -307,34 +362,44 @@ int run_queries(const Surface_command_options& o, const Surface& surface, Progre
     for(std::size_t i = 0; i < n; ++i)
       if(const char* problem = direction_problem(queries.coordinates.data() + d * i + 3))
         throw Cli_error(name, queries.line_of(i), std::string("the ray's direction ") + problem);
+  // The fraction done counts every thread's queries; only the calling thread reports it, so that
+  // it never goes back.
+  std::atomic<std::size_t> done{0};
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<Answer> answers;
   write_output(o.output, [&](Writer& w) {
-    for(std::size_t i = 0; i < n; ++i) {
-      const double* c = queries.coordinates.data() + d * i;
-      const Point_3 x(c[0], c[1], c[2]);
-      if(o.command == Command::evaluate) {
-        const Surface::Evaluation e = surface.evaluate(x);
-        if(std::isnan(e.value)) {
-          ++failed;
-          warnings.add(queries.line_of(i), "no plane fits the cloud near this query (" + no_plane_reason(e.fit) +
-                                             ") and no oriented normal is known there: f is not defined (nan)");
-          w << "nan\n";
+    for(std::size_t first = 0; first < n; first += query_block) {
+      const std::size_t count = (std::min)(query_block, n - first);
+      answers.assign(count, Answer());
+      for_each_query_chunk(count, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t k = begin; k < end; ++k)
+          answers[k] = answer(o.command, surface, queries.coordinates.data() + d * (first + k));
+        const std::size_t now = done.fetch_add(end - begin) + (end - begin);
+        if(std::this_thread::get_id() == caller) progress.fraction(double(now) / double(n));
+      });
+      for(std::size_t k = 0; k < count; ++k) {
+        const Answer& a = answers[k];
+        const std::size_t line = queries.line_of(first + k);
+        if(o.command == Command::evaluate) {
+          if(std::isnan(a.value)) {
+            ++failed;
+            warnings.add(line, "no plane fits the cloud near this query (" + no_plane_reason(a.fit) +
+                                 ") and no oriented normal is known there: f is not defined (nan)");
+            w << "nan\n";
+          } else {
+            w << a.value << '\n';
+          }
+        } else if(o.command == Command::project) {
+          failed += !a.point;
+          if(a.status == PG::Projection_status::no_support)
+            warnings.add(line, "no plane fits the cloud on the way from this query to the surface (" +
+                                 no_plane_reason(a.fit) + "): not projected (nan nan nan)");
+          write_point(w, a.point, o.status ? PG::projection_status_name(a.status) : nullptr);
         } else {
-          w << e.value << '\n';
+          failed += !a.point;
+          write_point(w, a.point);
         }
-      } else if(o.command == Command::project) {
-        const Surface::Projection p = surface.projection(x);
-        failed += !p.point;
-        if(p.status == PG::Projection_status::no_support)
-          warnings.add(queries.line_of(i), "no plane fits the cloud on the way from this query to the surface (" +
-                                             no_plane_reason(p.fit) + "): not projected (nan nan nan)");
-        write_point(w, p.point, o.status ? status_word(p.status) : nullptr);
-      } else {
-        // (not a Ray_3: its second point would lose a direction much shorter than the source's coordinates)
-        const std::optional<Point_3> p = surface.intersect(x, Vector_3(c[3], c[4], c[5]));
-        failed += !p;
-        write_point(w, p);
       }
-      if(i % 1024 == 0) progress.fraction(double(i) / double(n));
     }
   });
   warnings.finish(o.command == Command::evaluate ? "queries have no value" : "queries have no plane on the way");
@@ -397,6 +462,7 @@ bool is_surface_command(std::string_view name)
 int run_surface_command(int argc, char** argv)
 {
   const Surface_command_options o = parse_arguments(argc, argv);
+  const Thread_limit thread_limit(o.threads); // building the surface as well as the queries
   Progress progress(program_name, !o.quiet);
   const std::unique_ptr<Surface> surface = make_surface(o, progress);
   return o.command == Command::mesh ? run_mesh(o, *surface, progress) : run_queries(o, *surface, progress);

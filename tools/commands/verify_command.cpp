@@ -21,6 +21,7 @@
 #include "output_file.h"
 #include "output_writers.h"
 #include "progress.h"
+#include "thread_limit.h"
 
 #include <CGAL/Proximity_graphs/graph_kinds.h>
 #include <CGAL/Proximity_graphs/verify_graph.h>
@@ -80,36 +81,6 @@ std::vector<PG::Edge> read_edges(const std::string& path, std::size_t n)
     edges.emplace_back(v[0], v[1]);
   }
   return edges;
-}
-
-const char* verdict_name(PG::Edge_verdict v)
-{
-  switch(v) {
-  case PG::Edge_verdict::missing: return "missing";
-  case PG::Edge_verdict::extra: return "extra";
-  case PG::Edge_verdict::repeated: return "repeated";
-  case PG::Edge_verdict::misranked: return "misranked";
-  }
-  return "";
-}
-
-const char* reason_name(PG::Edge_reason r)
-{
-  switch(r) {
-  case PG::Edge_reason::in_graph: return "in_graph";
-  case PG::Edge_reason::site_inside: return "site_inside";
-  case PG::Edge_reason::site_on_boundary: return "site_on_boundary";
-  case PG::Edge_reason::not_delaunay: return "not_delaunay";
-  case PG::Edge_reason::beyond_radii: return "beyond_radii";
-  case PG::Edge_reason::beyond_radius: return "beyond_radius";
-  case PG::Edge_reason::virtual_edge: return "virtual_edge";
-  case PG::Edge_reason::not_nearest: return "not_nearest";
-  case PG::Edge_reason::duplicate_point: return "duplicate_point";
-  case PG::Edge_reason::in_no_minimum_tree: return "in_no_minimum_tree";
-  case PG::Edge_reason::heavier_edge: return "heavier_edge";
-  case PG::Edge_reason::closes_cycle: return "closes_cycle";
-  }
-  return "";
 }
 
 std::string list_text(const std::vector<std::size_t>& v)
@@ -196,13 +167,13 @@ std::string reason_text(const PG::Edge_report& r, const Graph_command_line& o)
 void write_text(Writer& w, const std::vector<PG::Edge_report>& reports, const Graph_command_line& o)
 {
   for(const PG::Edge_report& r : reports)
-    w << verdict_name(r.verdict) << ' ' << r.i << ' ' << r.j << ' ' << reason_text(r, o) << '\n';
+    w << PG::edge_verdict_name(r.verdict) << ' ' << r.i << ' ' << r.j << ' ' << reason_text(r, o) << '\n';
 }
 
 void write_json_report(Writer& w, const PG::Edge_report& r)
 {
-  w << "    {\"verdict\": \"" << verdict_name(r.verdict) << "\", \"i\": " << r.i << ", \"j\": " << r.j;
-  if(r.verdict == PG::Edge_verdict::extra) w << ", \"reason\": \"" << reason_name(r.reason) << '"';
+  w << "    {\"verdict\": \"" << PG::edge_verdict_name(r.verdict) << "\", \"i\": " << r.i << ", \"j\": " << r.j;
+  if(r.verdict == PG::Edge_verdict::extra) w << ", \"reason\": \"" << PG::edge_reason_name(r.reason) << '"';
   if(!r.witnesses.empty()) {
     w << ", \"witnesses\": [";
     for(std::size_t k = 0; k < r.witnesses.size(); ++k) w << (k == 0 ? "" : ", ") << r.witnesses[k];
@@ -302,6 +273,7 @@ bool is_verify_command(std::string_view name) { return name == "verify"; }
 int run_verify_command(int argc, char** argv)
 {
   const Graph_command_line o = parse_graph_command_line(argc, argv, true);
+  const Thread_limit thread_limit(o.threads);
   Progress progress(program, !o.quiet);
   if(o.exact_input) return run<Exact_kernel, Exact_coordinate>(o, Exact_parser(), progress);
   return run<Inexact_kernel, double>(o, Double_parser(), progress);

@@ -124,6 +124,46 @@ struct Verification_summary
   std::size_t components = 0;
 };
 
+/*!
+\ingroup PkgProximityGraphsRef
+the name of `verdict` as the command-line program and the Python module write it: `"missing"`,
+`"extra"`, `"repeated"` or `"misranked"`.
+*/
+inline const char* edge_verdict_name(Edge_verdict verdict)
+{
+  switch(verdict) {
+  case Edge_verdict::missing: return "missing";
+  case Edge_verdict::extra: return "extra";
+  case Edge_verdict::repeated: return "repeated";
+  case Edge_verdict::misranked: return "misranked";
+  }
+  return "";
+}
+
+/*!
+\ingroup PkgProximityGraphsRef
+the name of `reason` as the command-line program and the Python module write it: the enumerator's
+name, e.g. `"site_inside"`.
+*/
+inline const char* edge_reason_name(Edge_reason reason)
+{
+  switch(reason) {
+  case Edge_reason::in_graph: return "in_graph";
+  case Edge_reason::site_inside: return "site_inside";
+  case Edge_reason::site_on_boundary: return "site_on_boundary";
+  case Edge_reason::not_delaunay: return "not_delaunay";
+  case Edge_reason::beyond_radii: return "beyond_radii";
+  case Edge_reason::beyond_radius: return "beyond_radius";
+  case Edge_reason::virtual_edge: return "virtual_edge";
+  case Edge_reason::not_nearest: return "not_nearest";
+  case Edge_reason::duplicate_point: return "duplicate_point";
+  case Edge_reason::in_no_minimum_tree: return "in_no_minimum_tree";
+  case Edge_reason::heavier_edge: return "heavier_edge";
+  case Edge_reason::closes_cycle: return "closes_cycle";
+  }
+  return "";
+}
+
 } // namespace Proximity_graphs
 } // namespace CGAL
 

@@ -95,6 +95,37 @@ enum class Projection_status
 
 /*!
 \ingroup PkgProximityGraphsRef
+the name of `status` as the command-line program (`project --status`) and the Python module write
+it: `"converged"`, `"outside-domain"`, `"no-support"`, `"outside-boundary"` or `"no-convergence"`.
+*/
+inline const char* projection_status_name(Projection_status status)
+{
+  switch(status) {
+  case Projection_status::converged: return "converged";
+  case Projection_status::outside_domain: return "outside-domain";
+  case Projection_status::no_support: return "no-support";
+  case Projection_status::outside_boundary: return "outside-boundary";
+  case Projection_status::no_convergence: return "no-convergence";
+  }
+  return "";
+}
+
+/*!
+\ingroup PkgProximityGraphsRef
+the name of `fit` as the Python module writes it: `"plane"`, `"line"` or `"point"`.
+*/
+inline const char* surface_fit_name(Surface_fit fit)
+{
+  switch(fit) {
+  case Surface_fit::plane: return "plane";
+  case Surface_fit::line: return "line";
+  case Surface_fit::point: return "point";
+  }
+  return "";
+}
+
+/*!
+\ingroup PkgProximityGraphsRef
 Options of `Point_set_surface_3`.
 */
 struct Point_set_surface_options

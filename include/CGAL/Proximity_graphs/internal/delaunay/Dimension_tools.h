@@ -18,6 +18,9 @@
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <CGAL/Spatial_lock_grid_3.h>
+#endif
 
 #include <algorithm>
 #include <cstddef>
@@ -90,6 +93,15 @@ struct Dimension_tools<GT, 3>
   typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
   typedef CGAL::Delaunay_triangulation_3<GT, Tds> Triangulation;
   typedef typename Triangulation::Cell_handle Cell_handle;
+#ifdef CGAL_LINKED_WITH_TBB
+  // CGAL's parallel triangulation (manual, section "Parallelism"): a concurrent data structure and
+  // a grid of locks over the points' box, in which the threads insert at once.
+  typedef CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Parallel_tag> Parallel_tds;
+  typedef CGAL::Spatial_lock_grid_3<CGAL::Tag_priority_blocking> Lock_grid;
+  typedef CGAL::Delaunay_triangulation_3<GT, Parallel_tds, CGAL::Default, Lock_grid> Parallel_triangulation;
+  // Cells of the lock grid along each axis (CGAL's examples use 50).
+  static constexpr int lock_grid_cells = 50;
+#endif
 
   // The rounds of CGAL's biased randomized insertion order in this dimension (the defaults of
   // CGAL::spatial_sort): the points inserted before a round are the fraction `brio_ratio` of

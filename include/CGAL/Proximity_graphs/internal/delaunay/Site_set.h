@@ -13,14 +13,20 @@
 #include <CGAL/Proximity_graphs/internal/delaunay/Dimension_tools.h>
 #include <CGAL/Proximity_graphs/internal/input/Point_range.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
 #include <boost/property_map/property_map.hpp>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -84,20 +90,118 @@ std::vector<Local_id> biased_randomized_order(std::size_t n)
   return order;
 }
 
+// Whether `Triangulation` is CGAL's parallel 3D triangulation (Dimension_tools<GT, 3>::Parallel_triangulation).
+template <class Triangulation, class = void>
+struct Inserts_in_parallel : std::false_type {};
+#ifdef CGAL_LINKED_WITH_TBB
+template <class Triangulation>
+struct Inserts_in_parallel<Triangulation, std::void_t<typename Triangulation::Concurrency_tag>>
+  : std::is_same<typename Triangulation::Concurrency_tag, CGAL::Parallel_tag> {};
+#endif
+
+// Inserts the points one after the other in the biased randomized order made from the curve, each
+// insertion hinted by the previous vertex; the triangulation's exact point location finds the
+// coincident points. Marks the curve positions that became vertices (a vertex's info is the
+// curve position of the first point inserted there) and records every other point as
+// (curve position of its site, input index).
+template <class Tools, class Triangulation>
+void insert_one_by_one(const std::vector<typename Tools::Point>& along_curve, const std::vector<Local_id>& input_at,
+                       Triangulation& dt, std::vector<unsigned char>& is_site,
+                       std::vector<std::pair<Local_id, Local_id>>& repeats)
+{
+  typedef typename Triangulation::Vertex_handle Vertex_handle;
+  Vertex_handle hint;
+  for(Local_id position : biased_randomized_order<Tools>(along_curve.size())) {
+    const std::size_t before = dt.number_of_vertices();
+    if constexpr(Tools::dimension == 2) {
+      typename Tools::Cell_handle face;
+      if(hint != nullptr) face = hint->face();
+      hint = dt.insert(along_curve[position], face);
+    } else {
+      hint = dt.insert(along_curve[position], hint);
+    }
+    if(dt.number_of_vertices() == before) { // the point is an existing vertex
+      repeats.emplace_back(hint->info(), input_at[position]);
+      continue;
+    }
+    hint->info() = position;
+    is_site[position] = 1;
+  }
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+// The same with CGAL's parallel insertion. Coincident points are found first, by sorting the
+// curve positions by the exact coordinates of their points, so that only distinct points reach
+// the threads (which would otherwise race for the info of a shared vertex); the site of a group
+// is its first position on the curve. The Delaunay triangulation of distinct points with CGAL's
+// symbolic perturbation does not depend on the insertion order, so the graphs are those of the
+// sequential insertion.
+template <class Tools, class Triangulation>
+void insert_in_parallel(const std::vector<typename Tools::Point>& along_curve,
+                        const std::vector<Local_id>& input_at, Triangulation& dt, std::vector<unsigned char>& is_site,
+                        std::vector<std::pair<Local_id, Local_id>>& repeats)
+{
+  typedef typename Tools::Point Point;
+  const std::size_t n = along_curve.size();
+  std::vector<Local_id> by_point(n);
+  std::iota(by_point.begin(), by_point.end(), Local_id(0));
+  const auto lexicographic = [&](Local_id a, Local_id b) {
+    for(int i = 0; i < Tools::dimension; ++i) {
+      const CGAL::Comparison_result c = CGAL::compare(along_curve[a].cartesian(i), along_curve[b].cartesian(i));
+      if(c != CGAL::EQUAL) return c;
+    }
+    return CGAL::EQUAL;
+  };
+  const auto compare = [&](Local_id a, Local_id b) {
+    const CGAL::Comparison_result c = lexicographic(a, b);
+    return c == CGAL::EQUAL ? a < b : c == CGAL::SMALLER;
+  };
+  tbb::parallel_sort(by_point.begin(), by_point.end(), compare);
+
+  std::vector<std::pair<Point, Local_id>> distinct;
+  distinct.reserve(n);
+  CGAL::Bbox_3 box;
+  for(std::size_t k = 0; k < n;) {
+    const Local_id site = by_point[k];
+    is_site[site] = 1;
+    distinct.emplace_back(along_curve[site], site);
+    box += along_curve[site].bbox();
+    for(++k; k < n && lexicographic(by_point[k], site) == CGAL::EQUAL; ++k) repeats.emplace_back(site, input_at[by_point[k]]);
+  }
+  // The lock grid maps coordinates to its cells in doubles: a box that is flat, or so large or so
+  // small that its cells are not finite doubles, cannot hold it (nor does a flat set need it).
+  bool grid_fits = true;
+  for(int i = 0; i < 3; ++i) {
+    const double extent = box.max(i) - box.min(i);
+    grid_fits = grid_fits && extent > 0 && std::isfinite(extent) && std::isfinite(Tools::lock_grid_cells / extent);
+  }
+  if(!grid_fits) { // one by one along the curve
+    typename Triangulation::Vertex_handle hint;
+    for(std::size_t k = 0; k < n; ++k)
+      if(is_site[k]) {
+        hint = dt.insert(along_curve[k], hint);
+        hint->info() = Local_id(k);
+      }
+    return;
+  }
+  typename Tools::Lock_grid locks(box, Tools::lock_grid_cells);
+  dt.set_lock_data_structure(&locks);
+  dt.insert(distinct.begin(), distinct.end());
+  dt.set_lock_data_structure(nullptr);
+}
+#endif
+
 // Reads the range through the point map, rejects non-finite coordinates, and triangulates the
 // points. The sites are numbered along one Hilbert curve (the filters look points up by id, cell
-// after cell, and neighbouring ids are then neighbouring points); the insertion follows the biased
-// randomized order made from that curve, each insertion hinted by the previous vertex. The
-// triangulation's exact point location finds coincident points: they form one site, recorded
-// under the lowest input index of the group.
-template <class GT, int D, class PointRange, class PointMap>
+// after cell, and neighbouring ids are then neighbouring points); coincident points form one
+// site, recorded under the lowest input index of the group. `Triangulation` is the sequential
+// triangulation of Dimension_tools, or in 3D with TBB its parallel one.
+template <class GT, int D, class PointRange, class PointMap, class Triangulation>
 Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap point_map, const GT& gt,
-                                           Duplicates_policy policy,
-                                           typename Dimension_tools<GT, D>::Triangulation& dt)
+                                           Duplicates_policy policy, Triangulation& dt)
 {
   typedef Dimension_tools<GT, D> Tools;
   typedef typename Tools::Point Point;
-  typedef typename Tools::Triangulation::Vertex_handle Vertex_handle;
 
   Site_set<GT, D> sites;
   std::vector<Point> along_curve; // the input points, first in input order, then along the curve
@@ -121,26 +225,14 @@ Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap poi
     along_curve.swap(sorted);
   }
 
-  // Insert; a vertex's info is the curve position of the first point inserted there.
   std::vector<unsigned char> is_site(n, 0);
   std::vector<std::pair<Local_id, Local_id>> repeats; // (curve position of the site, input index)
-  Vertex_handle hint;
-  for(Local_id position : biased_randomized_order<Tools>(n)) {
-    const std::size_t before = dt.number_of_vertices();
-    if constexpr(D == 2) {
-      typename Tools::Cell_handle face;
-      if(hint != nullptr) face = hint->face();
-      hint = dt.insert(along_curve[position], face);
-    } else {
-      hint = dt.insert(along_curve[position], hint);
-    }
-    if(dt.number_of_vertices() == before) { // the point is an existing vertex
-      repeats.emplace_back(hint->info(), input_at[position]);
-      continue;
-    }
-    hint->info() = position;
-    is_site[position] = 1;
-  }
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(Inserts_in_parallel<Triangulation>::value)
+    insert_in_parallel<Tools>(along_curve, input_at, dt, is_site, repeats);
+  else
+#endif
+    insert_one_by_one<Tools>(along_curve, input_at, dt, is_site, repeats);
 
   // Number the sites by their order along the curve.
   std::vector<Local_id> site_at(n); // curve position of a site -> local id

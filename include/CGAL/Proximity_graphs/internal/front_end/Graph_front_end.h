@@ -20,6 +20,7 @@
 #include <CGAL/Proximity_graphs/internal/input/Point_dimension.h>
 #include <CGAL/Proximity_graphs/internal/input/Point_range.h>
 #include <CGAL/Proximity_graphs/internal/delaunay/Site_set.h>
+#include <CGAL/Proximity_graphs/internal/platform/parallel.h>
 
 #include <CGAL/Dimension.h>
 #include <CGAL/Kernel_traits.h>
@@ -131,14 +132,29 @@ OutputIterator triangulation_graph_of_points(const PointRange& range, Lune_famil
   if(kind == Lune_family::lune) check_beta(beta);
   const GT gt = Helper::geom_traits(np);
   const Duplicates_policy duplicates = duplicates_policy_of(np);
+  // In parallel mode with more than one thread allowed, 3D points are triangulated by CGAL's
+  // parallel triangulation (manual, section "Parallelism"): the graphs are the same, and on one
+  // thread the sequential insertion is faster.
+  const auto build = [&](auto& dt) {
+    typedef std::remove_reference_t<decltype(dt)> Triangulation;
+    const Site_set<GT, D> sites = make_triangulated_site_set<GT, D>(range, Helper::point_map(np), gt, duplicates, dt);
+    report_duplicate_groups(sites.duplicate_groups, np);
+    std::vector<Local_id> ids(sites.size());
+    std::iota(ids.begin(), ids.end(), Local_id(0)); // sites are numbered in Hilbert order
+    const Graph_builder<ConcurrencyTag, GT, D, Triangulation> builder(gt, dt, sites.points, sites.input_index, ids);
+    for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), beta)) *out++ = e;
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(D == 3 && is_parallel<ConcurrencyTag>()) {
+    if(allowed_threads() > 1) {
+      typename Dimension_tools<GT, D>::Parallel_triangulation dt(gt);
+      build(dt);
+      return out;
+    }
+  }
+#endif
   typename Dimension_tools<GT, D>::Triangulation dt(gt);
-  const Site_set<GT, D> sites = make_triangulated_site_set<GT, D>(range, Helper::point_map(np), gt, duplicates, dt);
-  report_duplicate_groups(sites.duplicate_groups, np);
-
-  std::vector<Local_id> ids(sites.size());
-  std::iota(ids.begin(), ids.end(), Local_id(0)); // sites are numbered in Hilbert order
-  const Graph_builder<ConcurrencyTag, GT, D> builder(gt, dt, sites.points, sites.input_index, ids);
-  for(const Edge& e : run_graph(builder, kind, neighborhood_of(np), beta)) *out++ = e;
+  build(dt);
   return out;
 }
 

@@ -13,6 +13,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #endif
 
@@ -32,6 +33,17 @@ constexpr bool is_parallel()
   static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
                 "Parallel_tag needs TBB: link with CGAL::TBB_support");
   return false;
+#endif
+}
+
+// The number of threads the parallel loops may use now: TBB's limit (all cores unless a
+// tbb::global_control lowers it), 1 without TBB.
+inline std::size_t allowed_threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+#else
+  return 1;
 #endif
 }
 
