@@ -8,12 +8,18 @@
 # which python3-numpy and python3-pytest install into) and the python3 found on PATH that imports
 # numpy. A version manager's python3 can come first on PATH without numpy: it is passed over.
 
+if(PROXIMITY_GRAPHS_SANITIZE)
+  # An extension built with the sanitizers cannot be loaded by an interpreter built without them.
+  message(STATUS "NOTICE: the Python module is not built in a sanitizer build")
+  return()
+endif()
+
 set(PROXIMITY_GRAPHS_PYTHON "" CACHE FILEPATH "The Python interpreter to build the module for (default: one that imports numpy)")
 
 set(candidates ${PROXIMITY_GRAPHS_PYTHON} /usr/bin/python3)
-find_program(path_python3 NAMES python3 NO_CACHE)
-if(path_python3)
-  list(APPEND candidates ${path_python3})
+find_program(PROXIMITY_GRAPHS_PATH_PYTHON3 NAMES python3)
+if(PROXIMITY_GRAPHS_PATH_PYTHON3)
+  list(APPEND candidates ${PROXIMITY_GRAPHS_PATH_PYTHON3})
 endif()
 set(python "")
 foreach(candidate IN LISTS candidates)
