@@ -24,6 +24,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <string>
 #include <type_traits>
@@ -130,14 +131,29 @@ void insert_one_by_one(const std::vector<typename Tools::Point>& along_curve, co
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
-// The same with CGAL's parallel insertion. Coincident points are found first, by sorting the
-// curve positions by the exact coordinates of their points, so that only distinct points reach
-// the threads (which would otherwise race for the info of a shared vertex); the site of a group
-// is its first position on the curve. The Delaunay triangulation of distinct points with CGAL's
-// symbolic perturbation does not depend on the insertion order, so the graphs are those of the
-// sequential insertion.
+// The box of the points for CGAL's lock grid, or nothing if the grid cannot hold it: the grid maps
+// coordinates to its cells in doubles, so a box that is flat, or so large or so small that its
+// cells are not finite doubles, does not fit (nor does a flat set need the parallel insertion).
+template <class Tools>
+std::optional<CGAL::Bbox_3> lock_grid_box(const std::vector<typename Tools::Point>& points)
+{
+  CGAL::Bbox_3 box;
+  for(const auto& p : points) box += p.bbox();
+  for(int i = 0; i < 3; ++i) {
+    const double extent = box.max(i) - box.min(i);
+    if(!(extent > 0 && std::isfinite(extent) && std::isfinite(Tools::lock_grid_cells / extent))) return std::nullopt;
+  }
+  return box;
+}
+
+// The same as insert_one_by_one() with CGAL's parallel insertion. Coincident points are found
+// first, by sorting the curve positions by the exact coordinates of their points, so that only
+// distinct points reach the threads (which would otherwise race for the info of a shared vertex);
+// the site of a group is its first position on the curve. The Delaunay triangulation of distinct
+// points with CGAL's symbolic perturbation does not depend on the insertion order, so the graphs
+// are those of the sequential insertion.
 template <class Tools, class Triangulation>
-void insert_in_parallel(const std::vector<typename Tools::Point>& along_curve,
+void insert_in_parallel(const std::vector<typename Tools::Point>& along_curve, const CGAL::Bbox_3& box,
                         const std::vector<Local_id>& input_at, Triangulation& dt, std::vector<unsigned char>& is_site,
                         std::vector<std::pair<Local_id, Local_id>>& repeats)
 {
@@ -160,29 +176,11 @@ void insert_in_parallel(const std::vector<typename Tools::Point>& along_curve,
 
   std::vector<std::pair<Point, Local_id>> distinct;
   distinct.reserve(n);
-  CGAL::Bbox_3 box;
   for(std::size_t k = 0; k < n;) {
     const Local_id site = by_point[k];
     is_site[site] = 1;
     distinct.emplace_back(along_curve[site], site);
-    box += along_curve[site].bbox();
     for(++k; k < n && lexicographic(by_point[k], site) == CGAL::EQUAL; ++k) repeats.emplace_back(site, input_at[by_point[k]]);
-  }
-  // The lock grid maps coordinates to its cells in doubles: a box that is flat, or so large or so
-  // small that its cells are not finite doubles, cannot hold it (nor does a flat set need it).
-  bool grid_fits = true;
-  for(int i = 0; i < 3; ++i) {
-    const double extent = box.max(i) - box.min(i);
-    grid_fits = grid_fits && extent > 0 && std::isfinite(extent) && std::isfinite(Tools::lock_grid_cells / extent);
-  }
-  if(!grid_fits) { // one by one along the curve
-    typename Triangulation::Vertex_handle hint;
-    for(std::size_t k = 0; k < n; ++k)
-      if(is_site[k]) {
-        hint = dt.insert(along_curve[k], hint);
-        hint->info() = Local_id(k);
-      }
-    return;
   }
   typename Tools::Lock_grid locks(box, Tools::lock_grid_cells);
   dt.set_lock_data_structure(&locks);
@@ -228,9 +226,13 @@ Site_set<GT, D> make_triangulated_site_set(const PointRange& range, PointMap poi
   std::vector<unsigned char> is_site(n, 0);
   std::vector<std::pair<Local_id, Local_id>> repeats; // (curve position of the site, input index)
 #ifdef CGAL_LINKED_WITH_TBB
-  if constexpr(Inserts_in_parallel<Triangulation>::value)
-    insert_in_parallel<Tools>(along_curve, input_at, dt, is_site, repeats);
-  else
+  if constexpr(Inserts_in_parallel<Triangulation>::value) {
+    if(const std::optional<CGAL::Bbox_3> box = lock_grid_box<Tools>(along_curve)) {
+      insert_in_parallel<Tools>(along_curve, *box, input_at, dt, is_site, repeats);
+    } else {
+      insert_one_by_one<Tools>(along_curve, input_at, dt, is_site, repeats);
+    }
+  } else
 #endif
     insert_one_by_one<Tools>(along_curve, input_at, dt, is_site, repeats);
 
