@@ -26,8 +26,6 @@ Bad input raises InvalidInputError (a ValueError) with the library's message and
 about; arrays of the wrong type raise TypeError.
 """
 
-import numpy as np
-
 from . import _core
 from . import _arguments as _a
 from ._arguments import InvalidInputError
@@ -310,11 +308,9 @@ def _selection(rule, points, labels, graph, neighborhood, k, r, fraction, rounds
     parallel, threads = _a.concurrency(concurrency, threads)
     _a.choice(graph, "graph", _TRAINING_GRAPHS[rule])
     o = {"graph": graph, "neighborhood": _a.choice(neighborhood, "neighborhood", ("open", "closed")),
-         "k": _a.count(k, "k"), "r": _a.count(r, "r"), "fraction": _a.real(fraction, "fraction")[1],
+         "k": _a.count(k, "k"), "r": _a.count(r, "r"),
+         "fraction": _a.real(fraction, "fraction", at_least=0, at_most=1)[1],
          "rounds": 0 if rounds == "all" else _a.count(rounds, "rounds")}
-    f = _a._fraction(fraction, None)
-    if not 0 <= f <= 1:
-        raise InvalidInputError(f"fraction must be between 0 and 1, got {fraction!r}")
     s = _a.call(_core.select_training_set, p.array, classes, "wilson" if graph == "wilson" else rule, o, parallel,
                 threads)
     return TrainingSelection(kept=s["kept"], removed=s["removed"], reason=[_REASONS[c] for c in s["reason"].tolist()],

@@ -127,6 +127,8 @@ def points(values, what="points", dimensions=None, exact_allowed=True):
         elif len(row) != d:
             raise InvalidInputError(f"{len(row)} coordinates, but the first row has {d}", i)
         for value in row:
+            if isinstance(value, (bool, np.bool_)):
+                raise InvalidInputError(f"a coordinate is a boolean ({value!r}), not a number", i)
             exact = exact or _needs_exact(value)
     if exact:
         if not exact_allowed:
@@ -146,10 +148,6 @@ def points(values, what="points", dimensions=None, exact_allowed=True):
         raise
     if array.ndim != 2:
         raise InvalidInputError(f"{what} must be rows of coordinates")
-    for i, row in enumerate(rows):
-        for value in row:
-            if isinstance(value, (bool, np.bool_)):
-                raise InvalidInputError(f"a coordinate is a boolean ({value!r}), not a number", i)
     _check_finite(array, what)
     return _checked(Points(array, None, array.shape[0], array.shape[1]), what, dimensions)
 
@@ -165,13 +163,15 @@ def _checked(p, what, dimensions):
     return p
 
 
-def real(value, name, at_least=None, positive=False):
+def real(value, name, at_least=None, at_most=None, positive=False):
     """A real parameter as (nearest double, exact rational text)."""
     if isinstance(value, (bool, np.bool_)) or value is None:
         raise InvalidInputError(f"{name} must be a number, got {value!r}")
     f = _fraction(value, None)
     if at_least is not None and f < at_least:
         raise InvalidInputError(f"{name} must be at least {at_least}, got {value!r}")
+    if at_most is not None and f > at_most:
+        raise InvalidInputError(f"{name} must be at most {at_most}, got {value!r}")
     if positive and f <= 0:
         raise InvalidInputError(f"{name} must be positive, got {value!r}")
     return float(f), f"{f.numerator}/{f.denominator}"

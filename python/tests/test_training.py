@@ -3,6 +3,7 @@
 """edit, clean and classify give the command-line program's rows and labels."""
 
 import os
+import tempfile
 
 import numpy as np
 import pytest
@@ -57,8 +58,6 @@ def test_clean_equals_cli(data, graph, args, params):
 def test_classify_equals_cli(k):
     path, x, y = table("two_moons_2d.csv")
     train, query = np.arange(0, len(x), 2), np.arange(1, len(x), 2)
-    d = os.path.dirname(path)
-    import tempfile
     with tempfile.TemporaryDirectory() as tmp:
         header = "x,y,class\n"
         for name, rows in (("train.csv", train), ("query.csv", query)):
@@ -69,7 +68,6 @@ def test_classify_equals_cli(k):
     ours = pg.classify(x[train], y[train], x[query], k)
     assert ours.dtype == y.dtype
     assert list(ours) == theirs
-    assert d  # the data directory exists
     # numbers as labels come back as numbers
     numeric = pg.classify(x[train], (y[train] == "upper").astype(np.int32) * 7, x[query], k)
     assert numeric.dtype == np.int32 and set(numeric.tolist()) <= {0, 7}
