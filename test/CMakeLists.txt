@@ -2,11 +2,15 @@ find_package(Catch2 2 REQUIRED)
 
 # Unit tests of the predicates, parameters and API surface (several kernels and point ranges).
 add_executable(test_api test_main.cpp test_headers.cpp test_predicates.cpp test_api.cpp test_influence_api.cpp test_table_reader.cpp
-                        test_classification_api.cpp test_surface.cpp test_surface_mesh.cpp test_graph_kinds.cpp)
+                        test_classification_api.cpp test_surface.cpp test_surface_mesh.cpp test_graph_kinds.cpp
+                        test_intersection.cpp)
 target_link_libraries(test_api PRIVATE pg_with_tbb Catch2::Catch2)
 target_compile_definitions(test_api PRIVATE PG_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-add_test(NAME api COMMAND test_api)
+add_test(NAME api COMMAND test_api "~[kitten]")
 set_tests_properties(api PROPERTIES LABELS "unit")
+# The intersection's property test on 200 poses of the bundled kitten scan.
+add_test(NAME intersection.kitten COMMAND test_api "[kitten]")
+set_tests_properties(intersection.kitten PROPERTIES LABELS "unit;property")
 
 # The layers of the headers: every #include of the library against the table of the manual's
 # Architecture section (no tool, benchmark or example includes internal/); the self-test shows

@@ -23,5 +23,8 @@
 #include <CGAL/Proximity_graphs/training_set_editing.h>
 #include <CGAL/Proximity_graphs/smallest_eigenvector.h>
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
+#include <CGAL/Proximity_graphs/point_cloud_intersection.h>
+#include <CGAL/Proximity_graphs/Surface_path_tables.h>
+#include <CGAL/Proximity_graphs/Intersection_point.h>
 #include <CGAL/Proximity_graphs/surface_kernels.h>
 #include <CGAL/Proximity_graphs/training_neighborhoods.h>

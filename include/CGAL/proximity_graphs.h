@@ -16,11 +16,13 @@
 #include <CGAL/Proximity_graphs/Ellipsoidal_influence_graph.h>
 #include <CGAL/Proximity_graphs/Graph_verification.h>
 #include <CGAL/Proximity_graphs/Influence_graph.h>
+#include <CGAL/Proximity_graphs/Intersection_point.h>
 #include <CGAL/Proximity_graphs/Invalid_input.h>
 #include <CGAL/Proximity_graphs/Neighborhood.h>
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_2.h>
 #include <CGAL/Proximity_graphs/Proximity_graph_traits_3.h>
+#include <CGAL/Proximity_graphs/Surface_path_tables.h>
 #include <CGAL/Proximity_graphs/Training_set_selection.h>
 #include <CGAL/Proximity_graphs/beta_skeleton.h>
 #include <CGAL/Proximity_graphs/boost_graph.h>
@@ -38,6 +40,7 @@
 #include <CGAL/Proximity_graphs/k_nearest_neighbor_graph.h>
 #include <CGAL/Proximity_graphs/make_graph.h>
 #include <CGAL/Proximity_graphs/nearest_centroid_neighbors.h>
+#include <CGAL/Proximity_graphs/point_cloud_intersection.h>
 #include <CGAL/Proximity_graphs/nearest_neighbor_classifier.h>
 #include <CGAL/Proximity_graphs/parameters.h>
 #include <CGAL/Proximity_graphs/relative_neighborhood_graph.h>

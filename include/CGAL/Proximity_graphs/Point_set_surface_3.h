@@ -153,7 +153,17 @@ struct Point_set_surface_options
   bool detect_boundary = true;
   /// whether the normals are oriented consistently over the cloud, so that f has one sign on each side
   bool orient_normals = true;
+  /// if set, the graph is built pruned with this factor F (`parameters::prune_factor()`): its edges at
+  /// least \f$ Q_3 + F \cdot IQR \f$ long are virtual. f uses the real edges only; the virtual ones are
+  /// kept (`Point_set_surface_3::neighbors()`) for the paths of `point_cloud_intersection()`, which
+  /// bridge small holes over them. Ignored when a graph is given to the constructor
+  std::optional<double> prune_factor;
 };
+
+namespace internal {
+template <class Kernel>
+class Surface_intersection_access;
+} // namespace internal
 
 /*!
 \ingroup PkgProximityGraphsRef
@@ -241,6 +251,17 @@ public:
     Surface_fit fit = Surface_fit::plane;
     /// false where boundary detection puts x outside the surface
     bool inside = true;
+  };
+
+  /// an edge of the graph at a cloud point, as `neighbors()` lists them
+  struct Neighbor
+  {
+    /// the cloud point at the other end (the lowest input index of its group of coincident points)
+    std::size_t index = 0;
+    /// the length of the edge
+    double length = 0;
+    /// whether the edge was pruned (`Point_set_surface_options::prune_factor`): f does not use it
+    bool is_virtual = false;
   };
 
   /// what `projection()` finds
@@ -625,6 +646,32 @@ public:
     return std::ldexp(3.141592653589793 * area / double(options_.r), 2 * exponent_);
   }
 
+  /*!
+  the edges of the graph at the `i`-th cloud point (at its group of coincident points): first the
+  real ones, which f uses, then the virtual ones of a pruned graph, each group by increasing position
+  of the other end in the surface's internal order. Edges of isolated points (see the class
+  description) are not listed.
+  */
+  std::vector<Neighbor> neighbors(std::size_t i) const
+  {
+    const std::size_t v = graph_.representative(rank_[i]);
+    std::vector<Neighbor> out;
+    for(std::size_t k = graph_.edges_begin(v); k < graph_.edges_end(v); ++k)
+      out.push_back(Neighbor{input_index(graph_.neighbor(k)), outer(graph_.length(k)), false});
+    for(std::size_t k = graph_.virtual_begin(v); k < graph_.virtual_end(v); ++k)
+      out.push_back(Neighbor{input_index(graph_.virtual_neighbor(k)), outer(graph_.virtual_length(k)), true});
+    return out;
+  }
+
+  /*!
+  the surfel radius \f$ r(A) \f$: the radius of a disc that holds one cloud point on average,
+  \f$ \sqrt{\overline{\rho^2} / r} \f$ with \f$ \rho \f$ the radii of influence of the distinct cloud points
+  that are not isolated (a disc of radius \f$ \rho \f$ holds about r points). On a uniform sampling of
+  a surface of area F by N points, \f$ N \pi r(A)^2 \approx F \f$. NaN if the graph has no radii or
+  every point is isolated.
+  */
+  double surfel_radius() const { return surfel_radius_; }
+
   /// whether the `i`-th cloud point has no r-SIG edge that the surface uses (see the class description):
   /// a component of its own, without a plane, that influences no other location
   bool is_isolated(std::size_t i) const { return graph_.isolated(rank_[i]); }
@@ -683,8 +730,16 @@ private:
       std::vector<Point_3> cloud;
       cloud.reserve(n);
       for(std::size_t i = 0; i < n; ++i) cloud.emplace_back(sorted[3 * i], sorted[3 * i + 1], sorted[3 * i + 2]);
-      if(options_.graph == Surface_graph::ellipsoidal_sphere_of_influence)
+      if(options_.prune_factor && !(*options_.prune_factor >= 0 && std::isfinite(*options_.prune_factor)))
+        throw Invalid_input("the prune factor must be a finite number >= 0");
+      const bool ellipsoidal = options_.graph == Surface_graph::ellipsoidal_sphere_of_influence;
+      if(ellipsoidal && options_.prune_factor)
+        graph = static_cast<Influence_graph&&>(
+          make_ellipsoidal_sphere_of_influence_graph(cloud, options_.r, parameters::prune_factor(*options_.prune_factor)));
+      else if(ellipsoidal)
         graph = static_cast<Influence_graph&&>(make_ellipsoidal_sphere_of_influence_graph(cloud, options_.r));
+      else if(options_.prune_factor)
+        graph = make_r_sphere_of_influence_graph(cloud, options_.r, parameters::prune_factor(*options_.prune_factor));
       else
         graph = make_r_sphere_of_influence_graph(cloud, options_.r);
     } else {
@@ -696,6 +751,8 @@ private:
     std::vector<internal::Point_kd_tree::Id> ids(n);
     for(std::size_t i = 0; i < n; ++i) ids[i] = internal::Point_kd_tree::Id(i);
     tree_ = std::make_unique<internal::Point_kd_tree>(3, graph_.coordinates(), ids);
+    order_ = order;
+    prepare_sampling();
     box_ = {{at(0)[0], at(0)[1], at(0)[2], at(0)[0], at(0)[1], at(0)[2]}};
     for(std::size_t i = 0; i < n; ++i)
       for(std::size_t k = 0; k < 3; ++k) {
@@ -711,6 +768,42 @@ private:
     else if(options_.orient_normals)
       orient_normals();
   }
+
+  // The input index of cloud position v's group: its lowest.
+  std::size_t input_index(std::size_t v) const
+  {
+    std::size_t lowest = order_[v];
+    for(std::size_t member : graph_.members(graph_.representative(v))) lowest = (std::min)(lowest, order_[member]);
+    return lowest;
+  }
+
+  // The surfel radius and, along the kd-tree's order of positions, the prefix sums that draw cloud
+  // points at random from a box without enumerating it (manual, section "Intersection of Two
+  // Clouds"): each distinct point that is not isolated counts once, or by its area pi rho^2 / r.
+  void prepare_sampling()
+  {
+    const std::size_t n = size();
+    site_prefix_.assign(n + 1, 0);
+    area_prefix_.assign(n + 1, 0.0);
+    double sum = 0;
+    std::size_t sites = 0;
+    for(std::size_t position = 0; position < n; ++position) {
+      const std::size_t v = tree_->order()[position];
+      const bool counted = graph_.representative(v) == v && !graph_.isolated(v);
+      const double area = counted && graph_.has_radii() ? graph_.radius(v) * graph_.radius(v) : 0.0;
+      site_prefix_[position + 1] = site_prefix_[position] + (counted ? 1 : 0);
+      area_prefix_[position + 1] = area_prefix_[position] + area;
+      if(counted && graph_.has_radii()) {
+        sum += area;
+        ++sites;
+      }
+    }
+    surfel_radius_ = sites > 0 ? outer(std::sqrt(sum / double(sites) / double(options_.r)))
+                               : std::numeric_limits<double>::quiet_NaN();
+  }
+
+  template <class K>
+  friend class internal::Surface_intersection_access;
 
   // The unoriented normals of the points' planes (a point without a plane has none, zero, and gets
   // none), propagated along the graph.
@@ -872,12 +965,16 @@ private:
   internal::Cloud_graph graph_;  // the cloud in Hilbert order (see initialize()) and its r-SIG
   internal::Point_fits fits_;    // the plane of each point's graph neighbourhood
   std::vector<std::size_t> rank_; // rank_[i]: the position of input point i in that order
+  std::vector<std::size_t> order_; // its inverse: the input index of the point at each position
   std::unique_ptr<internal::Point_kd_tree> tree_;
   int exponent_ = 0;             // the cloud's coordinates are divided by 2^exponent_ (see initialize())
   double bandwidth_ = 0;         // the fixed bandwidth in those units, 0 if automatic
   std::array<double, 6> box_{};  // the cloud's bounding box: minima, then maxima
   double margin_ = 0;            // how far beyond the box f is followed: the largest support
   std::vector<double> oriented_; // 3 per point: the oriented normals (of representatives), empty if not oriented
+  double surfel_radius_ = 0;     // see surfel_radius()
+  std::vector<std::uint32_t> site_prefix_; // by kd-tree position: distinct points not isolated before it
+  std::vector<double> area_prefix_;        // by kd-tree position: the sum of their rho^2 (scaled units)
 };
 
 } // namespace Proximity_graphs

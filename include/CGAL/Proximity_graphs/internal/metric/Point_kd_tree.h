@@ -177,6 +177,42 @@ public:
     }
   }
 
+  // Calls piece(begin, end) on position ranges that together hold exactly the points inside the
+  // closed box [lo, hi]: a node whose box lies inside is one range (its subtree, without visiting
+  // its points), a point of a leaf that straddles the box's side a range of its own. So the points
+  // in a box are counted and drawn at random without enumerating them.
+  template <class Piece>
+  void for_each_piece_in_box(const double* lo, const double* hi, const Piece& piece) const
+  {
+    if(nodes_.empty()) return;
+    std::size_t stack[128];
+    std::size_t top = 0;
+    stack[top++] = 0;
+    const auto inside = [&](const double* a, const double* b) {
+      for(int k = 0; k < d_; ++k)
+        if(a[k] < lo[k] || b[k] > hi[k]) return false;
+      return true;
+    };
+    while(top > 0) {
+      const std::size_t n = stack[--top];
+      const Node& node = nodes_[n];
+      const double* blo = box_.data() + n * 2 * std::size_t(d_);
+      const double* bhi = blo + d_;
+      bool meets = true;
+      for(int k = 0; k < d_; ++k) meets = meets && blo[k] <= hi[k] && bhi[k] >= lo[k];
+      if(!meets) continue;
+      if(inside(blo, bhi)) {
+        piece(std::size_t(node.begin), std::size_t(node.end));
+      } else if(node.left < 0) {
+        for(std::uint32_t i = node.begin; i < node.end; ++i)
+          if(inside(point(i), point(i))) piece(std::size_t(i), std::size_t(i) + 1);
+      } else {
+        stack[top++] = std::size_t(node.left);
+        stack[top++] = std::size_t(node.right);
+      }
+    }
+  }
+
   // Offers to `collector` every point other than `position` that may be among its nearest:
   // depth first, nearer child first, skipping nodes farther than `collector.cut()`.
   template <class Collector>

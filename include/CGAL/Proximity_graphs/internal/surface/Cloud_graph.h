@@ -30,7 +30,8 @@ namespace internal {
 // The cloud and its r-sphere-of-influence graph as the surface uses them: double coordinates,
 // the groups of coincident points (every member is reached through its representative), the real
 // edges as an adjacency with their lengths (without the edges of isolated points, see
-// `isolation_factor`), the longest and the mean edge length at each point, and the propagation of
+// `isolation_factor`), the longest and the mean edge length at each point, the pruned (virtual)
+// edges as a second adjacency that only the intersection's paths use, and the propagation of
 // normals along the graph.
 class Cloud_graph
 {
@@ -63,8 +64,7 @@ public:
     member_.resize(n);
     std::vector<std::uint32_t> fill(member_start_.begin(), member_start_.end() - 1);
     for(std::size_t i = 0; i < n; ++i) member_[fill[representative_[i]]++] = std::uint32_t(i);
-    start_.assign(n + 1, 0);
-    std::vector<Edge> real = g.real_edges();
+    std::vector<Edge> real = g.real_edges(), pruned = g.virtual_edges();
     if(g.radius.size() == n) {
       radius_ = g.radius;
       for(double& r : radius_) r = std::ldexp(r, -radius_exponent);
@@ -73,26 +73,17 @@ public:
         return std::sqrt(squared_distance(at(e.first), at(e.second))) > isolation_factor * smaller;
       };
       real.erase(std::remove_if(real.begin(), real.end(), isolated), real.end());
+      pruned.erase(std::remove_if(pruned.begin(), pruned.end(), isolated), pruned.end());
     }
-    for(const Edge& e : real) {
-      ++start_[e.first + 1];
-      ++start_[e.second + 1];
-    }
-    for(std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
-    neighbor_.resize(start_[n]);
-    length_.resize(start_[n]);
-    std::vector<std::size_t> cursor(start_.begin(), start_.end() - 1);
+    adjacency(real, start_, neighbor_, length_);
+    adjacency(pruned, virtual_start_, virtual_neighbor_, virtual_length_);
     longest_.assign(n, 0.0);
     mean_.assign(n, 0.0);
-    for(const Edge& e : real) {
-      const double l = std::sqrt(squared_distance(at(e.first), at(e.second)));
-      for(const auto& [a, b] : {std::make_pair(e.first, e.second), std::make_pair(e.second, e.first)}) {
-        neighbor_[cursor[a]] = std::uint32_t(b);
-        length_[cursor[a]++] = l;
-        longest_[a] = (std::max)(longest_[a], l);
-        mean_[a] += l;
+    for(std::size_t v = 0; v < n; ++v)
+      for(std::size_t k = start_[v]; k < start_[v + 1]; ++k) {
+        longest_[v] = (std::max)(longest_[v], length_[k]);
+        mean_[v] += length_[k];
       }
-    }
     for(std::size_t i = 0; i < n; ++i)
       if(start_[i + 1] > start_[i]) mean_[i] /= double(start_[i + 1] - start_[i]);
     for(std::size_t i = 0; i < n; ++i) {
@@ -133,6 +124,11 @@ public:
   std::size_t edges_end(std::size_t v) const { return start_[v + 1]; }
   std::size_t neighbor(std::size_t k) const { return neighbor_[k]; }
   double length(std::size_t k) const { return length_[k]; }
+  // the pruned edges at v, the same way (empty unless the graph was pruned)
+  std::size_t virtual_begin(std::size_t v) const { return virtual_start_[v]; }
+  std::size_t virtual_end(std::size_t v) const { return virtual_start_[v + 1]; }
+  std::size_t virtual_neighbor(std::size_t k) const { return virtual_neighbor_[k]; }
+  double virtual_length(std::size_t k) const { return virtual_length_[k]; }
 
   static double squared_distance(const double* a, const double* b)
   {
@@ -228,8 +224,30 @@ public:
     return normal;
   }
 
-
 private:
+  // `edges` as an adjacency: the neighbours of v at positions [start[v], start[v + 1]), with the lengths
+  void adjacency(const std::vector<Edge>& edges, std::vector<std::size_t>& start, std::vector<std::uint32_t>& neighbor,
+                 std::vector<double>& length) const
+  {
+    const std::size_t n = size();
+    start.assign(n + 1, 0);
+    for(const Edge& e : edges) {
+      ++start[e.first + 1];
+      ++start[e.second + 1];
+    }
+    for(std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+    neighbor.resize(start[n]);
+    length.resize(start[n]);
+    std::vector<std::size_t> cursor(start.begin(), start.end() - 1);
+    for(const Edge& e : edges) {
+      const double l = std::sqrt(squared_distance(at(e.first), at(e.second)));
+      for(const auto& [a, b] : {std::make_pair(e.first, e.second), std::make_pair(e.second, e.first)}) {
+        neighbor[cursor[a]] = std::uint32_t(b);
+        length[cursor[a]++] = l;
+      }
+    }
+  }
+
   std::vector<double> coordinates_;               // 3 per point
   std::vector<std::size_t> representative_;       // the lowest index of each point's group of coincident points
   std::vector<std::uint32_t> member_start_;       // the members of representative v: member_[member_start_[v] ..
@@ -237,6 +255,9 @@ private:
   std::vector<std::size_t> start_;                // adjacency (CSR) of the real edges
   std::vector<std::uint32_t> neighbor_;
   std::vector<double> length_;
+  std::vector<std::size_t> virtual_start_;        // adjacency (CSR) of the pruned edges
+  std::vector<std::uint32_t> virtual_neighbor_;
+  std::vector<double> virtual_length_;
   std::vector<double> longest_;                   // the longest edge at each point
   std::vector<double> mean_;                      // the mean edge length at each point
   std::vector<double> radius_;                    // the radius of influence of each point, if known
