@@ -66,3 +66,10 @@ target_link_libraries(benchmark_ellipsoidal_sheets PRIVATE Proximity_graphs)
 
 add_executable(benchmark_verify benchmark_verify.cpp)
 target_link_libraries(benchmark_verify PRIVATE Proximity_graphs)
+
+# The intersection of two point-cloud surfaces: query time against the number of points (paths on
+# the fly, precomputed, exhaustive), coverage against the number of samples, precise points,
+# detection around touching, and random poses of the bundled scans.
+add_executable(benchmark_intersection benchmark_intersection.cpp)
+target_link_libraries(benchmark_intersection PRIVATE pg_with_tbb)
+target_compile_definitions(benchmark_intersection PRIVATE PG_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -72,8 +72,8 @@ TEST_CASE("coverage lemma: a from n and p, and an occupancy simulation", "[inter
       CHECK(s >= 1);
       if(s > 1) CHECK(PG::internal::draws_for_surfels(s, cc) == Approx(n).epsilon(1e-9));
     }
-  // 200 draws into 29 bins: the share of runs that fill every bin is the exact probability, within
-  // four binomial deviations, and near the lemma's 0.97 (its limit form).
+  // 200 draws into 29 bins: the share of runs that fill every bin is the exact probability (0.974,
+  // near the lemma's 0.97, its limit form), within four binomial deviations.
   const int bins = 29, draws = 200, runs = 4000;
   std::mt19937_64 g(5);
   std::uniform_int_distribution<int> bin(0, bins - 1);
@@ -86,8 +86,7 @@ TEST_CASE("coverage lemma: a from n and p, and an occupancy simulation", "[inter
   const double exact = occupancy_probability(bins, draws);
   const double sigma = std::sqrt(exact * (1 - exact) / runs);
   CHECK(std::abs(double(full) / runs - exact) <= 4 * sigma);
-  CHECK(exact > 0.95);
-  CHECK(exact < 0.99);
+  CHECK(exact == Approx(0.97428).epsilon(1e-4));
 }
 
 TEST_CASE("interpolation search on synthetic paths", "[intersection]")

@@ -2,14 +2,15 @@
 
 find_package(Threads REQUIRED)
 
-# Five translation units: the small main, the graph commands, the training-set commands (edit,
-# clean, classify), the point-cloud surface commands (evaluate, project, intersect, mesh) and
-# verify.
+# Six translation units: the small main, the graph commands, the training-set commands (edit,
+# clean, classify), the point-cloud surface commands (evaluate, project, intersect, mesh), the
+# intersection of two clouds (intersect-clouds) and verify.
 add_executable(proximity_graph
   proximity_graph.cpp
   commands/graph_commands.cpp
   commands/classification_commands.cpp
   commands/surface_commands.cpp
+  commands/intersection_command.cpp
   commands/verify_command.cpp)
 target_include_directories(proximity_graph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(proximity_graph PRIVATE pg_with_tbb Threads::Threads)

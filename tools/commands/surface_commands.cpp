@@ -14,6 +14,8 @@
 // output is the same for any number of threads.
 
 #include "commands/surface_commands.h"
+#include "commands/intersection_command.h"
+#include "commands/surface_inputs.h"
 
 #include "cli/arguments.h"
 #include "cli/help.h"
@@ -78,7 +80,11 @@ struct Surface_command_options
 };
 
 const std::pair<const char*, Command> command_names[] = {
-  {"evaluate", Command::evaluate}, {"project", Command::project}, {"intersect", Command::intersect}, {"mesh", Command::mesh}};
+  {"evaluate", Command::evaluate}, {"project", Command::project}, {"intersect", Command::intersect},
+  {"intersect-rays", Command::intersect}, {"mesh", Command::mesh}};
+
+// the command of two clouds (commands/intersection_command.cpp)
+const char* const cloud_intersection_name = "intersect-clouds";
 
 std::string command_name(Command c)
 {
@@ -90,17 +96,7 @@ std::string command_name(Command c)
 // The options of each command, with their help.
 const std::vector<Option>& options_of(Command c)
 {
-  static const std::vector<Option> surface = {
-    {"--distance", nullptr, "euclidean|geodesic",
-     "how the weights measure distance (geodesic: from the\nquery's foot, separated along the graph; the default)"},
-    {"--kernel", nullptr, "gaussian|cubic|tricube|wendland", "the weight function (gaussian)"},
-    {"--graph", nullptr, "rsig|esig",
-     "the graph on the cloud: the r-sphere-of-influence\ngraph (the default) or its ellipsoidal variant,\nwhich joins close sheets less"},
-    {"--r", nullptr, "K", "r of the (ellipsoidal) r-sphere-of-influence graph (3)"},
-    {"--eta", nullptr, "E", "scale of the automatic bandwidth (3)"},
-    {"--bandwidth", nullptr, "H", "a fixed bandwidth instead of the automatic one"},
-    {"--no-boundary", nullptr, nullptr, "no boundary detection (closed clouds)"},
-  };
+  static const std::vector<Option>& surface = surface_options();
   static const std::vector<Option> mesh = {
     {"--facet-size", nullptr, "S", "the largest facet radius (default: 2 times the\nmedian spacing)"},
     {"--facet-distance", nullptr, "D", "the largest distance of a facet to the surface\n(default: 1/2 the median spacing)"},
@@ -126,6 +122,56 @@ const std::vector<Option>& options_of(Command c)
   return c == Command::mesh ? meshing : (c == Command::project ? projections : queries);
 }
 
+} // namespace
+
+const std::vector<Option>& surface_options()
+{
+  static const std::vector<Option> surface = {
+    {"--distance", nullptr, "euclidean|geodesic",
+     "how the weights measure distance (geodesic: from the\nquery's foot, separated along the graph; the default)"},
+    {"--kernel", nullptr, "gaussian|cubic|tricube|wendland", "the weight function (gaussian)"},
+    {"--graph", nullptr, "rsig|esig",
+     "the graph on the cloud: the r-sphere-of-influence\ngraph (the default) or its ellipsoidal variant,\nwhich joins close sheets less"},
+    {"--r", nullptr, "K", "r of the (ellipsoidal) r-sphere-of-influence graph (3)"},
+    {"--eta", nullptr, "E", "scale of the automatic bandwidth (3)"},
+    {"--bandwidth", nullptr, "H", "a fixed bandwidth instead of the automatic one"},
+    {"--no-boundary", nullptr, nullptr, "no boundary detection (closed clouds)"},
+    {"--prune", nullptr, "F",
+     "build the graph pruned: edges at least Q3 + F IQR long\nare virtual (f uses the real edges only)"},
+  };
+  return surface;
+}
+
+bool apply_surface_option(const std::string& a, const std::string& v, PG::Point_set_surface_options& surface)
+{
+  if(a == "--distance") {
+    if(v == "euclidean") surface.distance = PG::Surface_distance::euclidean;
+    else if(v == "geodesic") surface.distance = PG::Surface_distance::geodesic;
+    else throw Cli_error("--distance must be euclidean or geodesic, got " + internal::quoted_token(v));
+  } else if(a == "--graph") {
+    if(v == "rsig") surface.graph = PG::Surface_graph::r_sphere_of_influence;
+    else if(v == "esig") surface.graph = PG::Surface_graph::ellipsoidal_sphere_of_influence;
+    else throw Cli_error("--graph must be rsig or esig, got " + internal::quoted_token(v));
+  } else if(a == "--kernel") {
+    if(v == "gaussian") surface.kernel = PG::Surface_kernel::gaussian;
+    else if(v == "cubic") surface.kernel = PG::Surface_kernel::cubic;
+    else if(v == "tricube") surface.kernel = PG::Surface_kernel::tricube;
+    else if(v == "wendland") surface.kernel = PG::Surface_kernel::wendland;
+    else throw Cli_error("--kernel must be gaussian, cubic, tricube or wendland, got " + internal::quoted_token(v));
+  } else if(a == "--r") {
+    const double r = parse_nonnegative("--r", v, false);
+    if(r != std::floor(r) || r > 1e6) throw Cli_error("--r must be an integer >= 1, got " + internal::quoted_token(v));
+    surface.r = std::size_t(r);
+  } else if(a == "--eta") surface.eta = parse_nonnegative("--eta", v, false);
+  else if(a == "--bandwidth") surface.bandwidth = parse_nonnegative("--bandwidth", v, false);
+  else if(a == "--no-boundary") surface.detect_boundary = false;
+  else if(a == "--prune") surface.prune_factor = parse_nonnegative("--prune", v, true);
+  else return false;
+  return true;
+}
+
+namespace {
+
 Surface_command_options parse_arguments(int argc, char** argv)
 {
   Surface_command_options o;
@@ -135,28 +181,8 @@ Surface_command_options parse_arguments(int argc, char** argv)
   o.inputs = parse_options(argc, argv, 2, options_of(o.command), Option_syntax::separate, cmd,
                            [&](const Option& option, const std::string& v) {
     const std::string a = option.name;
-    if(a == "--distance") {
-      if(v == "euclidean") o.surface.distance = PG::Surface_distance::euclidean;
-      else if(v == "geodesic") o.surface.distance = PG::Surface_distance::geodesic;
-      else throw Cli_error("--distance must be euclidean or geodesic, got " + internal::quoted_token(v));
-    } else if(a == "--graph") {
-      if(v == "rsig") o.surface.graph = PG::Surface_graph::r_sphere_of_influence;
-      else if(v == "esig") o.surface.graph = PG::Surface_graph::ellipsoidal_sphere_of_influence;
-      else throw Cli_error("--graph must be rsig or esig, got " + internal::quoted_token(v));
-    } else if(a == "--kernel") {
-      if(v == "gaussian") o.surface.kernel = PG::Surface_kernel::gaussian;
-      else if(v == "cubic") o.surface.kernel = PG::Surface_kernel::cubic;
-      else if(v == "tricube") o.surface.kernel = PG::Surface_kernel::tricube;
-      else if(v == "wendland") o.surface.kernel = PG::Surface_kernel::wendland;
-      else throw Cli_error("--kernel must be gaussian, cubic, tricube or wendland, got " + internal::quoted_token(v));
-    } else if(a == "--r") {
-      const double r = parse_nonnegative("--r", v, false);
-      if(r != std::floor(r) || r > 1e6) throw Cli_error("--r must be an integer >= 1, got " + internal::quoted_token(v));
-      o.surface.r = std::size_t(r);
-    } else if(a == "--eta") o.surface.eta = parse_nonnegative("--eta", v, false);
-    else if(a == "--bandwidth") o.surface.bandwidth = parse_nonnegative("--bandwidth", v, false);
-    else if(a == "--no-boundary") o.surface.detect_boundary = false;
-    else if(a == "--facet-size") o.meshing.facet_size = parse_nonnegative(a, v, false);
+    if(apply_surface_option(a, v, o.surface)) return;
+    if(a == "--facet-size") o.meshing.facet_size = parse_nonnegative(a, v, false);
     else if(a == "--facet-distance") o.meshing.facet_distance = parse_nonnegative(a, v, false);
     else if(a == "--max-vertices") {
       // an integer, also written 1e7; 2^53 keeps every such number exact
@@ -180,6 +206,8 @@ Surface_command_options parse_arguments(int argc, char** argv)
     throw Cli_error("mesh writes .off or .ply files, not " + internal::quoted_token(o.output));
   return o;
 }
+
+} // namespace
 
 // A point file with `allowed` numbers per line (3, or 3 and 6), or the vertices of a PLY/OFF file.
 Raw_points<double> read_points(const std::string& path, const std::vector<int>& allowed, const std::string& what,
@@ -209,6 +237,8 @@ Raw_points<double> read_points(const std::string& path, const std::vector<int>& 
   return raw;
 }
 
+namespace {
+
 // What is wrong with a normal or a ray direction (x, y, z), or nullptr: any nonzero finite vector
 // will do, however long or short, since the library scales it to unit length.
 const char* direction_problem(const double* v)
@@ -218,13 +248,16 @@ const char* direction_problem(const double* v)
   return nullptr;
 }
 
-std::unique_ptr<Surface> make_surface(const Surface_command_options& o, Progress& progress)
+} // namespace
+
+std::unique_ptr<Surface> read_surface(const std::string& path, const PG::Point_set_surface_options& options,
+                                      Progress& progress)
 {
-  progress.phase(("reading " + display_name(o.inputs[0])).c_str());
-  const Raw_points<double> cloud = read_points(o.inputs[0], {3, 6}, "the cloud", progress);
+  progress.phase(("reading " + display_name(path)).c_str());
+  const Raw_points<double> cloud = read_points(path, {3, 6}, "the cloud", progress);
   const std::size_t d = std::size_t(cloud.dimension);
   std::vector<std::pair<Point_3, Vector_3>> points;
-  const std::string name = display_name(o.inputs[0]);
+  const std::string name = display_name(path);
   for(std::size_t i = 0; i < cloud.size(); ++i) {
     const double* c = cloud.coordinates.data() + d * i;
     points.push_back({Point_3(c[0], c[1], c[2]), d == 6 ? Vector_3(c[3], c[4], c[5]) : Vector_3(0, 0, 0)});
@@ -237,8 +270,8 @@ std::unique_ptr<Surface> make_surface(const Surface_command_options& o, Progress
   const CGAL::Second_of_pair_property_map<std::pair<Point_3, Vector_3>> normal_map;
   try {
     if(d == 6)
-      return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map).normal_map(normal_map));
-    return std::make_unique<Surface>(points, o.surface, CGAL::parameters::point_map(point_map));
+      return std::make_unique<Surface>(points, options, CGAL::parameters::point_map(point_map).normal_map(normal_map));
+    return std::make_unique<Surface>(points, options, CGAL::parameters::point_map(point_map));
   } catch(const PG::Invalid_input& e) {
     // An error about one point names its line as well.
     if(e.index() != PG::Invalid_input::npos && cloud.line_of(e.index()) > 0)
@@ -246,6 +279,8 @@ std::unique_ptr<Surface> make_surface(const Surface_command_options& o, Progress
     throw;
   }
 }
+
+namespace {
 
 // Where no plane fits the cloud, the reason in words.
 std::string no_plane_reason(PG::Surface_fit fit)
@@ -454,6 +489,7 @@ int run_mesh(const Surface_command_options& o, const Surface& surface, Progress&
 
 bool is_surface_command(std::string_view name)
 {
+  if(name == cloud_intersection_name) return true;
   for(const auto& entry : command_names)
     if(name == entry.first) return true;
   return false;
@@ -461,10 +497,11 @@ bool is_surface_command(std::string_view name)
 
 int run_surface_command(int argc, char** argv)
 {
+  if(std::string_view(argv[1]) == cloud_intersection_name) return run_cloud_intersection(argc, argv);
   const Surface_command_options o = parse_arguments(argc, argv);
   const Thread_limit thread_limit(o.threads); // building the surface as well as the queries
   Progress progress(program_name, !o.quiet);
-  const std::unique_ptr<Surface> surface = make_surface(o, progress);
+  const std::unique_ptr<Surface> surface = read_surface(o.inputs[0], o.surface, progress);
   return o.command == Command::mesh ? run_mesh(o, *surface, progress) : run_queries(o, *surface, progress);
 }
 
@@ -475,6 +512,7 @@ const char* const cloud_help =
 
 std::string surface_command_help(std::string_view name)
 {
+  if(name == cloud_intersection_name) return cloud_intersection_help();
   Command c = Command::evaluate;
   for(const auto& [n, command] : command_names)
     if(name == n) c = command;
@@ -520,7 +558,8 @@ std::string surface_commands_overview()
   std::string h = "Point-cloud surface commands (CLOUD: x y z [nx ny nz] per line, or PLY/OFF):\n";
   append_help_entry(h, "evaluate CLOUD QUERIES", "the function whose zero set is the surface");
   append_help_entry(h, "project CLOUD QUERIES", "the queries projected onto the surface");
-  append_help_entry(h, "intersect CLOUD RAYS", "the first crossing of each ray with the surface");
+  append_help_entry(h, "intersect CLOUD RAYS", "the first crossing of each ray with the surface\n(also: intersect-rays)");
+  append_help_entry(h, "intersect-clouds A B", "where the surfaces of two clouds intersect");
   append_help_entry(h, "mesh CLOUD -o FILE", "a mesh of the surface (.off or .ply)");
   return h;
 }
