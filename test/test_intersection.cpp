@@ -162,7 +162,7 @@ TEST_CASE("interpolation lower bound on sorted keys", "[intersection]")
   }
 }
 
-TEST_CASE("kd-tree pieces of a box hold exactly its points", "[intersection]")
+TEST_CASE("kd-tree pieces of a box and shells about a point hold exactly their points", "[intersection]")
 {
   std::mt19937_64 g(3);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -188,6 +188,19 @@ TEST_CASE("kd-tree pieces of a box hold exactly its points", "[intersection]")
       const double* x = tree.point(p);
       const bool inside = x[0] >= lo[0] && x[0] <= hi[0] && x[1] >= lo[1] && x[1] <= hi[1] && x[2] >= lo[2] && x[2] <= hi[2];
       CHECK(bool(listed[p]) == inside);
+    }
+    // a shell about a point: exactly the points at squared distances in [inner, outer], once each
+    const double* c = tree.point(std::size_t(t) * 13 % ids.size());
+    const double inner = double(t % 5) * 0.05, outer = inner + 0.01 + double(t % 3) * 0.1;
+    std::vector<char> in_shell(ids.size(), 0);
+    tree.for_each_in_shell(c, inner, outer, [&](std::size_t p, double d2) {
+      CHECK(!in_shell[p]);
+      in_shell[p] = 1;
+      CHECK(d2 == PG::internal::squared_distance_of(c, tree.point(p), 3));
+    });
+    for(std::size_t p = 0; p < ids.size(); ++p) {
+      const double d2 = PG::internal::squared_distance_of(c, tree.point(p), 3);
+      CHECK(bool(in_shell[p]) == (d2 >= inner && d2 <= outer));
     }
   }
 }
@@ -319,6 +332,38 @@ TEST_CASE("bounded shortest paths: lengths against Bellman-Ford, rebuilt paths a
       }
       CHECK(length == Approx(entries[k].length).epsilon(1e-12));
     }
+  }
+  // the directed search between the source and points listed: a chain of neighbours from the one
+  // to the other, at least as long as the shortest path, and none when the bound is below that
+  {
+    std::vector<PG::internal::Path_entry> entries;
+    PG::internal::Path_search::of_this_thread().run(g, 17, access.inner(0.4), true, 1u << 30, entries);
+    std::vector<std::size_t> path;
+    std::size_t settled = 0, found = 0;
+    for(std::size_t k = 0; k < entries.size(); k += 7) {
+      const double length =
+        PG::internal::Path_search::of_this_thread().directed_path(g, 17, entries[k].vertex, 1.0, true, path, settled);
+      if(length < 0) continue;
+      ++found;
+      CHECK(length >= entries[k].length * (1 - 1e-12));
+      REQUIRE(path.front() == 17);
+      REQUIRE(path.back() == entries[k].vertex);
+      double sum = 0;
+      for(std::size_t i = 0; i + 1 < path.size(); ++i) {
+        bool adjacent = false;
+        for(std::size_t e = g.edges_begin(path[i]); e < g.edges_end(path[i]); ++e) adjacent = adjacent || g.neighbor(e) == path[i + 1];
+        for(std::size_t e = g.virtual_begin(path[i]); e < g.virtual_end(path[i]); ++e)
+          adjacent = adjacent || g.virtual_neighbor(e) == path[i + 1];
+        REQUIRE(adjacent);
+        sum += std::sqrt(PG::internal::Cloud_graph::squared_distance(g.at(path[i]), g.at(path[i + 1])));
+      }
+      CHECK(sum == Approx(length).epsilon(1e-12));
+      if(entries[k].length > 0)
+        CHECK(PG::internal::Path_search::of_this_thread().directed_path(g, 17, entries[k].vertex, 0.99 * entries[k].length,
+                                                                         true, path, settled) < 0);
+    }
+    // on a sphere the nearer-than-the-source rule reaches nearly every point of a small ball
+    CHECK(found * 10 >= (entries.size() / 7) * 9);
   }
   // a capped search says it is incomplete and keeps the nearest
   std::vector<PG::internal::Path_entry> capped;
@@ -612,7 +657,8 @@ TEST_CASE("transformation, path tables, determinism and status", "[intersection]
   PG::point_cloud_intersection(a, b, std::back_inserter(identity), PG::parameters::transformation(Transformation(CGAL::IDENTITY)));
   REQUIRE(plain.size() == identity.size());
   for(std::size_t i = 0; i < plain.size(); ++i) CHECK(plain[i].index == identity[i].index);
-  // precomputed tables that reach the bracket radius: the same output as paths searched on the fly
+  // precomputed tables that reach the bracket radius: every sample reads them (annuli of path
+  // length), the points lie on the curve as on the fly (annuli of straight distance)
   PG::Intersection_statistics fly, table;
   std::vector<Record> on_the_fly, precomputed;
   PG::point_cloud_intersection(a, b, std::back_inserter(on_the_fly),
@@ -623,22 +669,21 @@ TEST_CASE("transformation, path tables, determinism and status", "[intersection]
   PG::point_cloud_intersection(
     a, b, std::back_inserter(precomputed),
     PG::parameters::paths(PG::Intersection_paths::precomputed).path_tables(tables).statistics(table).all_brackets(true).transformation(rotate));
-  REQUIRE(on_the_fly.size() == precomputed.size());
-  for(std::size_t i = 0; i < on_the_fly.size(); ++i) {
-    CHECK(on_the_fly[i].index == precomputed[i].index);
-    CHECK(on_the_fly[i].value_b == precomputed[i].value_b);
-  }
   CHECK(table.table_misses == 0);
   CHECK(table.table_hits > 0);
   CHECK(table.settled_vertices == 0);
-  // tables too short for the query: every sample falls back to a search, same output
+  CHECK(precomputed.size() >= on_the_fly.size() * 7 / 10);
+  CHECK(on_the_fly.size() >= precomputed.size() * 7 / 10);
+  for(const Record& p : precomputed) CHECK(std::abs(std::sqrt(CGAL::squared_distance(p.point, centre)) - 1) <= 2 * s);
+  // tables too short for the query: every sample falls back to the search on the fly, same output
   const PG::Surface_path_tables<K> short_tables = PG::Surface_path_tables<K>::build(a, 0.5 * fly.sampling_radius);
   std::vector<Record> fallback;
   PG::point_cloud_intersection(
     a, b, std::back_inserter(fallback),
     PG::parameters::paths(PG::Intersection_paths::precomputed).path_tables(short_tables).statistics(table).all_brackets(true).transformation(rotate));
   CHECK(table.table_hits == 0);
-  CHECK(fallback.size() == on_the_fly.size());
+  REQUIRE(fallback.size() == on_the_fly.size());
+  for(std::size_t i = 0; i < fallback.size(); ++i) CHECK(fallback[i].index == on_the_fly[i].index);
   // tables of another choice of virtual edges, or of another surface
   const PG::Surface_path_tables<K> real_only = PG::Surface_path_tables<K>::build(a, fly.sampling_radius, 1000, false);
   CHECK_THROWS_AS(PG::point_cloud_intersection(a, b, std::back_inserter(fallback), PG::parameters::path_tables(real_only)),

@@ -151,6 +151,8 @@ struct Intersection_statistics
   std::size_t refinement_evaluations = 0;
   /// the samples whose path search took the precomputed table, and those that fell back to a search
   std::size_t table_hits = 0, table_misses = 0;
+  /// partners of opposite sign found on the fly to which the graph has no path of at most twice the bracket radius
+  std::size_t unreachable_partners = 0;
   /// the vertices settled by the path searches
   std::size_t settled_vertices = 0;
   /// the seconds of the query (the surfaces are built before)

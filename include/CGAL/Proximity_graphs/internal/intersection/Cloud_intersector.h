@@ -143,7 +143,7 @@ public:
     const auto work = [&](std::size_t begin, std::size_t end) {
       for(std::size_t k = begin; k < end && !stop.load(std::memory_order_relaxed); ++k) {
         if(samples[k] == none) continue; // drawn before
-        process(k, samples[k], samples.size(), slots[k]);
+        process(k, samples[k], slots[k]);
         if(settings_.first_only && !slots[k].found.empty()) stop = true;
       }
     };
@@ -160,6 +160,8 @@ public:
 
 private:
   static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  // how much longer than the bracket radius a path found on the fly may be
+  static constexpr double path_stretch = 2;
 
   struct Found
   {
@@ -175,7 +177,7 @@ private:
     std::vector<Found> found;
     bool processed = false, skipped = false, overlapping = false;
     std::size_t evaluations_s = 0, evaluations_o = 0, brackets = 0, rejected = 0, away = 0, settled = 0;
-    std::size_t table_hits = 0, table_misses = 0;
+    std::size_t table_hits = 0, table_misses = 0, unreachable = 0;
   };
 
   // f_O at x of S's frame: the raw value, NaN where it is not defined or outside a boundary
@@ -286,7 +288,7 @@ private:
   }
 
   // The brackets of sample k (vertex v) and their approximate points.
-  void process(std::size_t k, std::size_t v, std::size_t n, Sample_result& out) const
+  void process(std::size_t k, std::size_t v, Sample_result& out) const
   {
     out.processed = true;
     const Cloud_graph& g = s_.graph();
@@ -298,49 +300,67 @@ private:
       return;
     }
     out.overlapping = std::abs(dv) < s_.outer(g.mean_edge(v));
-    // the shortest paths from v up to the bracket radius: from the table, or searched now
-    const Path_entry* entries = nullptr;
-    std::size_t count = 0;
-    std::vector<Path_entry> searched;
+    // The partners: the points of the annulus of radii [R - delta, R] about v, R = 2 r(S') the
+    // bracket radius, delta the longest edge at v, so that every path leaving the ball has a point
+    // in it; where the cloud ends sooner, the rim of what there is. With a path table the radii are
+    // path lengths along the graph and the paths come with the list; on the fly they are straight
+    // distances (a kd-tree query, which costs a scan of the ball instead of a search of the graph)
+    // and the path to a partner is found by a directed search, at most path_stretch times R long.
+    const double delta = g.longest_edge(v);
     const Path_table_storage* tables = settings_.paths == Intersection_paths::precomputed ? settings_.tables : nullptr;
+    static thread_local std::vector<std::pair<double, std::size_t>> candidates; // (radius, entry or point)
+    candidates.clear();
+    const Path_entry* entries = nullptr;
     if(tables != nullptr && tables->covered[v] >= bracket_radius) {
       entries = tables->entries.data() + tables->start[v];
       const std::size_t m = tables->start[v + 1] - tables->start[v];
-      count = interpolation_lower_bound(m, [&](std::size_t i) { return entries[i].length; },
-                                        std::nextafter(bracket_radius, std::numeric_limits<double>::infinity()));
+      const auto length = [&](std::size_t i) { return entries[i].length; };
+      const std::size_t count =
+        interpolation_lower_bound(m, length, std::nextafter(bracket_radius, std::numeric_limits<double>::infinity()));
+      if(count <= 1) return; // v has no neighbour
+      std::size_t first = interpolation_lower_bound(count, length, bracket_radius - delta);
+      if(first >= count) first = interpolation_lower_bound(count, length, entries[count - 1].length - delta);
+      for(std::size_t i = (std::max)(first, std::size_t(1)); i < count; ++i) candidates.emplace_back(entries[i].length, i);
       ++out.table_hits;
     } else {
       if(tables != nullptr) ++out.table_misses;
-      Path_search::of_this_thread().run(g, v, bracket_radius, settings_.virtual_edges,
-                                        std::numeric_limits<std::size_t>::max(), searched);
-      entries = searched.data();
-      count = searched.size();
-      out.settled += count;
+      const auto collect = [&](double inner) {
+        s_.for_each_in_shell(v, inner, bracket_radius, [&](std::size_t w, double d) {
+          if(w != v && g.representative(w) == w && !g.isolated(w)) candidates.emplace_back(d, w);
+        });
+      };
+      collect(bracket_radius - delta);
+      if(candidates.empty()) { // the cloud ends sooner: its rim within the ball
+        collect(0);
+        double farthest = 0;
+        for(const auto& c : candidates) farthest = (std::max)(farthest, c.first);
+        candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                        [&](const std::pair<double, std::size_t>& c) { return c.first < farthest - delta; }),
+                         candidates.end());
+      }
+      // the kd-tree's order of visit is its own: sort, so that the draws below do not depend on it
+      std::sort(candidates.begin(), candidates.end());
     }
-    if(count <= 1) return; // v has no neighbour
-    const auto length = [&](std::size_t i) { return entries[i].length; };
-    // The partners: the annulus of path lengths [R - delta, R], delta the longest edge at v, so that
-    // every path leaving the ball has a point in it; where the graph ends sooner, the rim of the ball.
-    const double delta = g.longest_edge(v);
-    std::size_t first = interpolation_lower_bound(count, length, bracket_radius - delta);
-    if(first >= count) first = interpolation_lower_bound(count, length, entries[count - 1].length - delta);
-    first = (std::max)(first, std::size_t(1));
-    std::vector<std::size_t> annulus;
-    for(std::size_t i = first; i < count; ++i) annulus.push_back(i);
-    // b: the expected number of samples in the ball; Lemma 5 again for the partners
-    const double b = (std::max)(1.0, double(n) * double(count) / double(sites_));
-    const std::size_t tries =
-      (std::min)(annulus.size(), std::size_t((std::max)(1.0, std::ceil(draws_for_surfels(b, c_)))));
+    // Lemma 5 again, over the arcs of the annulus one surfel diameter 2 r(S') long (2 pi of them on
+    // a circle of radius 2 r(S')), so that each arc holds a partner with the coverage probability
+    // and a curve through the ball has one on its far side.
+    const double arcs = 2 * 3.141592653589793;
+    const std::size_t tries = (std::min)(candidates.size(), std::size_t(std::ceil(draws_for_surfels(arcs, c_))));
     CGAL::Random random(stream_seed(settings_.seed, (std::uint64_t(cloud_) << 40) + std::uint64_t(k) + 1));
     std::vector<std::size_t> path;
     for(std::size_t t = 0; t < tries; ++t) {
-      std::swap(annulus[t], annulus[t + std::size_t(random.get_int(0, int(annulus.size() - t)))]);
-      const std::size_t j = annulus[t];
-      const std::size_t w = entries[j].vertex;
+      std::swap(candidates[t], candidates[t + std::size_t(random.get_int(0, int(candidates.size() - t)))]);
+      const std::size_t w = entries != nullptr ? entries[candidates[t].second].vertex : candidates[t].second;
       const double dw = other_value(s_.point(w));
       ++out.evaluations_o;
       if(std::isnan(dw) || ((dw < 0) == (dv < 0) && dw != 0 && dv != 0)) continue;
-      rebuild_path(entries, j, path);
+      if(entries != nullptr) {
+        rebuild_path(entries, candidates[t].second, path);
+      } else if(Path_search::of_this_thread().directed_path(g, v, w, path_stretch * bracket_radius, settings_.virtual_edges,
+                                                              path, out.settled) < 0) {
+        ++out.unreachable;
+        continue;
+      }
       const Straddle straddle = interpolation_search(path.size(), dv, dw, [&](std::size_t i) {
         return other_value(s_.point(path[i]));
       });
@@ -438,6 +458,7 @@ private:
       st.settled_vertices += s.settled;
       st.table_hits += s.table_hits;
       st.table_misses += s.table_misses;
+      st.unreachable_partners += s.unreachable;
       for(const Found& f : s.found) {
         result.brackets.push_back(Intersection_bracket{cloud_, s_.input_index(f.sample), s_.input_index(f.partner),
                                                        f.value_sample, f.value_partner});

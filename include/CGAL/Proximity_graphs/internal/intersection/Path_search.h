@@ -11,10 +11,9 @@
 #include <CGAL/Proximity_graphs/internal/surface/Cloud_graph.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -32,8 +31,10 @@ struct Path_entry
   double length;
 };
 
-// Dijkstra's search on the cloud's graph (the real edges, and the virtual ones if asked) from one
-// point, bounded by a path length and a number of entries (manual, section "Brackets and Paths").
+// Shortest paths on the cloud's graph (the real edges, and the virtual ones if asked; manual,
+// section "Brackets and Paths"): Dijkstra's search from one point, bounded by a path length and a
+// number of entries, for the path tables, and a directed search between two points, for the paths
+// found on the fly.
 // One per thread: the tentative lengths are found through a stamp per point, so a search allocates
 // nothing once its buffers have grown, and costs what it settles, not the cloud's size.
 class Path_search
@@ -47,13 +48,19 @@ public:
   {
     begin(graph.size());
     const std::size_t first = out.size();
-    typedef std::pair<double, std::uint32_t> Item;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    // a binary heap of (length, point) kept in this object's buffer, with lazy deletion
+    heap_.clear();
+    const auto later = [](const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); };
+    const auto push = [&](double length, std::size_t v) {
+      heap_.emplace_back(length, std::uint32_t(v));
+      std::push_heap(heap_.begin(), heap_.end(), later);
+    };
     reach(source, 0.0, std::uint32_t(0), true);
-    heap.push({0.0, std::uint32_t(source)});
-    while(!heap.empty()) {
-      const auto [length, v] = heap.top();
-      heap.pop();
+    push(0.0, source);
+    while(!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), later);
+      const auto [length, v] = heap_.back();
+      heap_.pop_back();
       Tentative& t = tentative_[v];
       if(t.settled || length > t.length) continue; // an older, longer entry
       if(out.size() - first == max_entries) return false;
@@ -63,7 +70,7 @@ public:
       const auto relax = [&](std::size_t w, double l) {
         const double through = length + l;
         if(through > radius) return;
-        if(reach(w, through, v, false)) heap.push({through, std::uint32_t(w)});
+        if(reach(w, through, v, false)) push(through, w);
       };
       for(std::size_t k = graph.edges_begin(v); k < graph.edges_end(v); ++k) relax(graph.neighbor(k), graph.length(k));
       if(virtual_edges)
@@ -71,6 +78,57 @@ public:
           relax(graph.virtual_neighbor(k), graph.virtual_length(k));
     }
     return true;
+  }
+
+  // A path from `source` to `target` on the fly (Klein and Zachmann's search, with the straight
+  // distance to the target for the geodesic one the tables would give): best first by the straight
+  // distance of a point to the target, a neighbour taken only if it is nearer the target than the
+  // source is, each point reached once, by the first point that reaches it. The path rebuilt from
+  // those predecessors (source first, each point a graph neighbour of the next) is not always a
+  // shortest one, and the search visits about as many points as the path has, not the ball a
+  // shortest-path search would settle. Returns the path's length, or a negative number if the
+  // target cannot be reached that way or the path is longer than `bound`; counts the points settled.
+  double directed_path(const Cloud_graph& graph, std::size_t source, std::size_t target, double bound, bool virtual_edges,
+                       std::vector<std::size_t>& path, std::size_t& settled)
+  {
+    begin(graph.size());
+    heap_.clear();
+    const double* goal = graph.at(target);
+    const auto remaining = [&](std::size_t v) { return std::sqrt(Cloud_graph::squared_distance(graph.at(v), goal)); };
+    const auto later = [](const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); };
+    const double start = remaining(source);
+    reach(source, 0.0, std::uint32_t(source), true);
+    heap_.emplace_back(start, std::uint32_t(source));
+    while(!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), later);
+      const std::uint32_t v = heap_.back().second;
+      heap_.pop_back();
+      ++settled;
+      const double length = tentative_[v].length;
+      if(v == target) {
+        if(length > bound) return -1;
+        path.clear();
+        for(std::size_t u = target;; u = tentative_[u].predecessor) {
+          path.push_back(u);
+          if(tentative_[u].from_source) break;
+        }
+        std::reverse(path.begin(), path.end());
+        return length;
+      }
+      const auto visit = [&](std::size_t w, double l) {
+        if(tentative_[w].stamp == generation_) return; // reached before
+        const double h = remaining(w);
+        if(!(h < start) && w != target) return;
+        reach(w, length + l, v, false);
+        heap_.emplace_back(h, std::uint32_t(w));
+        std::push_heap(heap_.begin(), heap_.end(), later);
+      };
+      for(std::size_t k = graph.edges_begin(v); k < graph.edges_end(v); ++k) visit(graph.neighbor(k), graph.length(k));
+      if(virtual_edges)
+        for(std::size_t k = graph.virtual_begin(v); k < graph.virtual_end(v); ++k)
+          visit(graph.virtual_neighbor(k), graph.virtual_length(k));
+    }
+    return -1;
   }
 
   // the calling thread's search
@@ -81,24 +139,28 @@ public:
   }
 
 private:
+  typedef std::pair<double, std::uint32_t> Item;
+
+  // what the search knows of a point; valid only in the generation it was stamped with (one
+  // record per point, so that a relaxation reads one place)
   struct Tentative
   {
     double length;
     std::uint32_t predecessor; // a point
     std::uint32_t slot;        // once settled: the position in the list
+    std::uint32_t stamp;
     bool settled;
     bool from_source;
   };
 
   void begin(std::size_t n)
   {
-    if(stamp_.size() < n) {
-      stamp_.assign(n, 0);
-      tentative_.resize(n);
+    if(tentative_.size() < n) {
+      tentative_.assign(n, Tentative{0, 0, 0, 0, false, false});
       generation_ = 0;
     }
     if(++generation_ == 0) {
-      std::fill(stamp_.begin(), stamp_.end(), 0);
+      for(Tentative& t : tentative_) t.stamp = 0;
       generation_ = 1;
     }
   }
@@ -107,15 +169,14 @@ private:
   bool reach(std::size_t w, double length, std::uint32_t from, bool source)
   {
     Tentative& t = tentative_[w];
-    if(stamp_[w] == generation_ && (t.settled || !(length < t.length))) return false;
-    stamp_[w] = generation_;
-    t = Tentative{length, from, 0, false, source};
+    if(t.stamp == generation_ && (t.settled || !(length < t.length))) return false;
+    t = Tentative{length, from, 0, generation_, false, source};
     return true;
   }
 
-  std::vector<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
   std::vector<Tentative> tentative_;
+  std::vector<Item> heap_;
 };
 
 // The path from the source of a list of entries (`entries`, the list of one search) to its entry k:

@@ -11,6 +11,7 @@
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -51,6 +52,16 @@ public:
     const double l[3] = {s_.inner(lo[0]), s_.inner(lo[1]), s_.inner(lo[2])};
     const double h[3] = {s_.inner(hi[0]), s_.inner(hi[1]), s_.inner(hi[2])};
     s_.tree_->for_each_piece_in_box(l, h, piece);
+  }
+  // Calls f(v, d) for the cloud points v at a distance d in [inner, outer] (the graph's units) of
+  // point c, the members of groups of coincident points included.
+  template <class F>
+  void for_each_in_shell(std::size_t c, double inner, double outer, const F& f) const
+  {
+    const double in2 = inner > 0 ? inner * inner : 0.0;
+    s_.tree_->for_each_in_shell(s_.graph_.at(c), in2, outer * outer, [&](std::size_t position, double d2) {
+      f(std::size_t(s_.tree_->order()[position]), std::sqrt(d2));
+    });
   }
   // the point at a kd-tree position
   std::size_t vertex_at(std::size_t position) const { return s_.tree_->order()[position]; }

@@ -121,6 +121,32 @@ public:
     }
   }
 
+  // Calls f(position, squared distance) for every point whose approximate squared distance to x
+  // lies in [inner, outer]: nodes wholly nearer than the inner bound are skipped like those beyond
+  // the outer one, so a thin shell costs its own points, not the ball's.
+  template <class F>
+  void for_each_in_shell(const double* x, double inner, double outer, const F& f) const
+  {
+    if(nodes_.empty()) return;
+    std::size_t stack[128];
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while(top > 0) {
+      const std::size_t n = stack[--top];
+      const Node& node = nodes_[n];
+      if(squared_distance_to_box(x, n) > outer || farthest_squared_distance_in_box(x, n) < inner) continue;
+      if(node.left < 0) {
+        for(std::uint32_t i = node.begin; i < node.end; ++i) {
+          const double s = squared_distance(x, point(i));
+          if(s <= outer && s >= inner) f(std::size_t(i), s);
+        }
+      } else {
+        stack[top++] = std::size_t(node.left);
+        stack[top++] = std::size_t(node.right);
+      }
+    }
+  }
+
   // Whether f(position, squared distance) holds for some point within approximate squared distance
   // `bound` of x; stops at the first.
   template <class F>
@@ -258,6 +284,19 @@ private:
       s += g * g;
     }
     return s * (1 - 16 * std::numeric_limits<double>::epsilon());
+  }
+
+  // an upper bound of the squared distance from x to the points of node n (its box's farthest corner)
+  double farthest_squared_distance_in_box(const double* x, std::size_t n) const
+  {
+    const double* lo = box_.data() + n * 2 * std::size_t(d_);
+    const double* hi = lo + d_;
+    double s = 0;
+    for(int k = 0; k < d_; ++k) {
+      const double g = (std::max)(std::abs(x[k] - lo[k]), std::abs(hi[k] - x[k]));
+      s += g * g;
+    }
+    return s * (1 + 16 * std::numeric_limits<double>::epsilon());
   }
 
   double squared_distance(const double* a, const double* b) const { return squared_distance_of(a, b, d_); }
