@@ -34,6 +34,8 @@
 // Usage: benchmark_intersection [scaling|coverage|refinement|touching|poses]... [--max-n N] [--table-gb G]
 
 #include "clocks.h"
+#include "generators/intersection_measures.h"
+#include "generators/surface_samples.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
@@ -53,6 +55,9 @@
 #include <vector>
 
 namespace PG = CGAL::Proximity_graphs;
+using pg_gen::circle_distance;
+using pg_gen::mean_spacing;
+using pg_gen::median;
 
 namespace {
 
@@ -66,14 +71,7 @@ typedef CGAL::Aff_transformation_3<K> Transformation;
 std::vector<Point_3> noisy_sphere(std::size_t n, double noise, unsigned seed)
 {
   std::mt19937_64 g(seed);
-  std::normal_distribution<double> normal(0, 1);
-  std::vector<Point_3> p;
-  for(std::size_t i = 0; i < n; ++i) {
-    const double x = normal(g), y = normal(g), z = normal(g), l = std::sqrt(x * x + y * y + z * z);
-    const double r = 1 + noise * normal(g);
-    p.emplace_back(r * x / l, r * y / l, r * z / l);
-  }
-  return p;
+  return pg_gen::noisy_unit_sphere(n, noise, g);
 }
 
 PG::Point_set_surface_options options()
@@ -81,18 +79,6 @@ PG::Point_set_surface_options options()
   PG::Point_set_surface_options o;
   o.prune_factor = 1;
   return o;
-}
-
-double mean_spacing(const Surface& s)
-{
-  double sum = 0;
-  std::size_t count = 0;
-  for(std::size_t i = 0; i < s.size(); ++i)
-    if(!s.is_isolated(i)) {
-      sum += s.spacing(i);
-      ++count;
-    }
-  return sum / double(count);
 }
 
 // The mean spacing of a uniform sphere of n points (measured once per n on a noise-free one).
@@ -115,34 +101,6 @@ Sphere_pair make_pair_of_spheres(std::size_t n)
 }
 
 Transformation shift(double d) { return Transformation(CGAL::TRANSLATION, Vector_3(d, 0, 0)); }
-
-double circle_distance(const Point_3& x, double d)
-{
-  return std::hypot(x.x() - d / 2, std::hypot(x.y(), x.z()) - std::sqrt(1 - d * d / 4));
-}
-
-double circle_coverage(const std::vector<Record>& points, double d, double reach)
-{
-  const double radius = std::sqrt(1 - d * d / 4);
-  std::size_t covered = 0;
-  for(int i = 0; i < 1000; ++i) {
-    const double t = 2 * M_PI * i / 1000;
-    const Point_3 c(d / 2, radius * std::cos(t), radius * std::sin(t));
-    for(const Record& p : points)
-      if(CGAL::squared_distance(p.point, c) <= reach * reach) {
-        ++covered;
-        break;
-      }
-  }
-  return double(covered) / 1000;
-}
-
-double median(std::vector<double> v)
-{
-  if(v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 void scaling(std::size_t max_n, double table_gb)
 {
@@ -226,7 +184,9 @@ void coverage(std::size_t max_n)
                                    PG::parameters::statistics(st).number_of_samples(samples).random_seed(seed).transformation(shift(1)));
       query += now() - t0;
       evaluations += double(st.evaluations_b);
-      cov.push_back(circle_coverage(out, 1, 5 * p.s));
+      std::vector<Point_3> found;
+      for(const Record& r : out) found.push_back(r.point);
+      cov.push_back(pg_gen::circle_coverage(found, 1, 5 * p.s));
     }
     double mean = 0;
     for(double c : cov) mean += c / double(cov.size());

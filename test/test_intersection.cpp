@@ -19,6 +19,7 @@
 #include <CGAL/Proximity_graphs/internal/metric/Point_kd_tree.h>
 #include <CGAL/Proximity_graphs/point_cloud_intersection.h>
 
+#include "generators/intersection_measures.h"
 #include "generators/surface_samples.h"
 
 #include <catch2/catch.hpp>
@@ -34,6 +35,10 @@
 #include <vector>
 
 namespace PG = CGAL::Proximity_graphs;
+using pg_gen::circle_coverage;
+using pg_gen::circle_distance;
+using pg_gen::mean_spacing;
+using pg_gen::median;
 
 namespace {
 
@@ -218,49 +223,6 @@ PG::Point_set_surface_options pruned_options(double factor = 1)
   PG::Point_set_surface_options o;
   o.prune_factor = factor;
   return o;
-}
-
-// the mean r-SIG edge length of the surface's cloud
-double mean_spacing(const Surface& s)
-{
-  double sum = 0;
-  std::size_t count = 0;
-  for(std::size_t i = 0; i < s.size(); ++i)
-    if(!s.is_isolated(i)) {
-      sum += s.spacing(i);
-      ++count;
-    }
-  return sum / double(count);
-}
-
-// The distance of x to the circle where the unit spheres about 0 and (d, 0, 0) meet.
-double circle_distance(const Point_3& x, double d)
-{
-  const double radius = std::sqrt(1 - d * d / 4);
-  return std::hypot(x.x() - d / 2, std::hypot(x.y(), x.z()) - radius);
-}
-
-// The share of 1000 points equally spaced on that circle within `reach` of a point.
-double circle_coverage(const std::vector<Point_3>& points, double d, double reach)
-{
-  const double radius = std::sqrt(1 - d * d / 4);
-  std::size_t covered = 0;
-  for(int i = 0; i < 1000; ++i) {
-    const double t = 2 * M_PI * i / 1000;
-    const Point_3 c(d / 2, radius * std::cos(t), radius * std::sin(t));
-    for(const Point_3& p : points)
-      if(CGAL::squared_distance(p, c) <= reach * reach) {
-        ++covered;
-        break;
-      }
-  }
-  return double(covered) / 1000;
-}
-
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : v[v.size() / 2];
 }
 
 std::vector<Point_3> points_of(const std::vector<Record>& r, PG::Intersection_point_kind kind)
@@ -721,7 +683,7 @@ TEST_CASE("transformation, path tables, determinism and status", "[intersection]
   for(const auto& line : lines) {
     in_lines += line.size();
     for(std::size_t i = 0; i + 1 < line.size(); ++i)
-      CHECK(std::sqrt(CGAL::squared_distance(line[i], line[i + 1])) <= 4 * st.sampling_radius * (1 + 1e-12));
+      CHECK(std::sqrt(CGAL::squared_distance(line[i], line[i + 1])) <= 3 * st.sampling_radius * (1 + 1e-12));
   }
   CHECK(in_lines == out.size());
   // brackets: the two ends on either side of B

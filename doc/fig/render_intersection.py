@@ -3,13 +3,23 @@
 figures of the README and the manual.
 
     python3 doc/fig/render_intersection.py A.xyz B.xyz OUT.svg [--points FILE] [--polylines FILE]
-                                           [--yaw DEGREES] [--pitch DEGREES] [--title TEXT]
+                                           [--yaw DEGREES] [--pitch DEGREES] [--title TEXT] [--every K]
+
+The manual's and the README's figure (doc/fig/intersection_kitten.svg) is drawn from what the
+example point_cloud_intersection writes when given a folder:
+
+    build/bin/point_cloud_intersection data /tmp/fig
+    python3 doc/fig/render_intersection.py /tmp/fig/kitten_a.xyz /tmp/fig/kitten_b.xyz \
+        doc/fig/intersection_kitten.svg --points /tmp/fig/kitten_points.txt \
+        --polylines /tmp/fig/kitten_lines.txt --yaw 20 --pitch 15 --every 2 --size 420 \
+        --title "the kitten and a turned copy: approximate (red) and precise (black) points"
 
 A.xyz and B.xyz: x y z per line (more numbers are ignored), B already in A's frame. --points: the
 program's default output (x y z kind f_a f_b): approximate points in red, precise ones in black.
 --polylines: its --format polylines output, drawn as dark lines. The clouds are rotated (yaw about
 the vertical axis, then pitch), projected orthographically and painted back to front, A grey and B
-blue, fainter farther away. Standard library only; the output is deterministic.
+blue, fainter farther away; --every K draws every K-th point of each cloud only. Standard library
+only; the output is deterministic.
 """
 import argparse
 import math
@@ -45,6 +55,7 @@ def main():
     ap.add_argument("--pitch", type=float, default=20)
     ap.add_argument("--title", default="")
     ap.add_argument("--size", type=int, default=360)
+    ap.add_argument("--every", type=int, default=1)
     args = ap.parse_args()
     yaw, pitch = math.radians(args.yaw), math.radians(args.pitch)
 
@@ -55,7 +66,7 @@ def main():
 
     items = []  # (depth, kind, data)
     for cloud, path in ((0, args.a), (1, args.b)):
-        for t in read_rows(path):
+        for t in read_rows(path)[::args.every]:
             q = view(tuple(float(v) for v in t[:3]))
             items.append((q[2], "cloud", (cloud, q)))
     if args.points:

@@ -143,7 +143,7 @@ struct Intersection_statistics
   /// the brackets whose approximate point lies farther from the other cloud than \f$ |f| \f$ and two local
   /// spacings: f is not reliable there (its sign can turn beside a cloud)
   std::size_t rejected_away = 0;
-  /// the approximate points written (after removing repeated ones)
+  /// the approximate points found, each once (`max_points` may write fewer)
   std::size_t approximate_points = 0;
   /// the precise points written, and the approximate ones for which no point within the precision was found
   std::size_t precise_points = 0, refinement_failures = 0;

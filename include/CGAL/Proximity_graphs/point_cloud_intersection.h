@@ -162,7 +162,8 @@ seed, not on the number of threads.
   \cgalParamNEnd
   \cgalParamNBegin{polylines_output}
     \cgalParamDescription{receives the points written (the precise ones if there are any) chained into
-    polylines: consecutive points at most twice the bracket spacing \f$ 2 r(A') \f$ apart}
+    polylines: consecutive points at most \f$ 3 r(A') \f$ apart, one and a half times the spacing of the
+    brackets}
     \cgalParamType{an output iterator of `std::vector<Kernel::Point_3>`} \cgalParamDefault{none}
   \cgalParamNEnd
   \cgalParamNBegin{statistics}

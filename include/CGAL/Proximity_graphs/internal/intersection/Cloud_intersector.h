@@ -124,7 +124,7 @@ public:
     if(settings_.exhaustive) {
       const std::vector<std::size_t> sites = box_sites();
       surfels_ = double(sites.size());
-      sampling_radius_ = std::sqrt(area_ / double(s_.surface().options().r) / surfels_);
+      set_sampling_radius(sites.front());
       st.samples += sites.size();
       st.surfels = surfels_;
       st.sampling_radius = s_.outer(sampling_radius_);
@@ -155,8 +155,8 @@ public:
     return true;
   }
 
-  // The link length of the polylines: twice the spacing of the brackets.
-  double link_length() const { return s_.outer(4 * sampling_radius_); }
+  // The link length of the polylines: one and a half times the spacing of the brackets, 2 r(S').
+  double link_length() const { return s_.outer(3 * sampling_radius_); }
 
 private:
   static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
@@ -231,7 +231,6 @@ private:
   // radius r(S') and the number of surfels.
   std::vector<std::size_t> draw_samples()
   {
-    const double r = double(s_.surface().options().r);
     std::vector<std::size_t> samples;
     if(sites_ <= settings_.samples) { // every site of the box is a sample
       samples = box_sites();
@@ -245,13 +244,18 @@ private:
         samples.push_back(drawn.insert(v).second ? v : none);
       }
     }
-    // r(S')^2 = F / (pi a), F = sum of pi rho^2 / r over the box: the surfel radius measured in the box
-    sampling_radius_ = std::sqrt(area_ / r / surfels_);
-    if(!(sampling_radius_ > 0)) { // no radii: the mean spacing of the box's cloud stands for it
-      sampling_radius_ = s_.graph().mean_edge(samples.front() == none ? 0 : samples.front()) *
-                         std::sqrt(double(sites_) / surfels_);
-    }
+    set_sampling_radius(samples.front());
     return samples;
+  }
+
+  // r(S')^2 = F / (pi a), F = the sum of pi rho^2 / r over the box: the surfel radius measured in the
+  // box. Without radii (a graph given without them) the mean edge length at a site of the box,
+  // `site`, stands for the surfel radius.
+  void set_sampling_radius(std::size_t site)
+  {
+    const double r = double(s_.surface().options().r);
+    sampling_radius_ = std::sqrt(area_ / r / surfels_);
+    if(!(sampling_radius_ > 0)) sampling_radius_ = s_.graph().mean_edge(site) * std::sqrt(double(sites_) / surfels_);
   }
 
   // every site of the box, in the kd-tree's order
@@ -607,6 +611,8 @@ Intersection_result<Kernel> intersect_point_clouds(const Point_set_surface_3<Ker
   if(settings.tables != nullptr && settings.tables->virtual_edges != settings.virtual_edges)
     throw Invalid_input(std::string("the path tables were built ") + (settings.tables->virtual_edges ? "with" : "without") +
                         " virtual edges, the query asks " + (settings.virtual_edges ? "for them" : "for none"));
+  if(settings.weighted && (!std::isfinite(a.surfel_radius()) || (settings.symmetric && !std::isfinite(b.surfel_radius()))))
+    throw Invalid_input("weighted sampling needs the radii of influence of the graph, which the surface's graph lacks");
   if(settings.tables != nullptr && settings.tables->start.size() != a.size() + 1)
     throw Invalid_input("the path tables were built for another surface");
   Intersection_result<Kernel> result;

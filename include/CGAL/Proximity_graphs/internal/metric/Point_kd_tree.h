@@ -102,23 +102,7 @@ public:
   template <class F>
   void for_each_in_ball(const double* x, double bound, const F& f) const
   {
-    if(nodes_.empty()) return;
-    std::size_t stack[128];
-    std::size_t top = 0;
-    stack[top++] = 0;
-    while(top > 0) {
-      const Node& node = nodes_[stack[--top]];
-      if(squared_distance_to_box(x, std::size_t(&node - nodes_.data())) > bound) continue;
-      if(node.left < 0) {
-        for(std::uint32_t i = node.begin; i < node.end; ++i) {
-          const double s = squared_distance(x, point(i));
-          if(s <= bound) f(std::size_t(i), s);
-        }
-      } else {
-        stack[top++] = std::size_t(node.left);
-        stack[top++] = std::size_t(node.right);
-      }
-    }
+    for_each_in_shell(x, 0.0, bound, f);
   }
 
   // Calls f(position, squared distance) for every point whose approximate squared distance to x
@@ -134,11 +118,11 @@ public:
     while(top > 0) {
       const std::size_t n = stack[--top];
       const Node& node = nodes_[n];
-      if(squared_distance_to_box(x, n) > outer || farthest_squared_distance_in_box(x, n) < inner) continue;
+      if(squared_distance_to_box(x, n) > outer || (inner > 0 && farthest_squared_distance_in_box(x, n) < inner)) continue;
       if(node.left < 0) {
         for(std::uint32_t i = node.begin; i < node.end; ++i) {
           const double s = squared_distance(x, point(i));
-          if(s <= outer && s >= inner) f(std::size_t(i), s);
+          if(s <= outer && (inner <= 0 || s >= inner)) f(std::size_t(i), s);
         }
       } else {
         stack[top++] = std::size_t(node.left);
