@@ -27,9 +27,10 @@
 // an approximate point, over 20 seeds at d = 1; miss_rate the mean share not covered. refinement:
 // the precise points of the three methods against the circle, by precision. touching: detection
 // over 20 seeds as the gap between the spheres, d - 2, goes from -4 s to 4 s. poses: the bundled
-// kitten (and the vertices of the bundled elephant, not used to choose any setting) against a copy
-// moved by 1000 random rigid motions: a miss is a pose where the exhaustive reference finds an
-// intersection and the randomized query none.
+// kitten, the vertices of the bundled elephant and, when scripts/fetch_scan_data.sh has fetched it,
+// of the Stanford bunny (neither used to choose any setting) against a copy moved by 1000 random
+// rigid motions: a miss is a pose where the exhaustive reference finds an intersection and the
+// randomized query none.
 //
 // Usage: benchmark_intersection [scaling|coverage|refinement|touching|poses]... [--max-n N] [--table-gb G]
 
@@ -271,7 +272,7 @@ std::vector<Point_3> read_cloud(const std::string& path)
 
 void poses(const std::string& data)
 {
-  for(const char* name : {"kitten.xyz", "elephant-with-holes.off"}) {
+  for(const char* name : {"kitten.xyz", "elephant-with-holes.off", "fetched/bunny00.off"}) {
     const std::vector<Point_3> cloud = read_cloud(data + "/scans/" + name);
     if(cloud.empty()) continue;
     const Surface a(cloud, options());

@@ -68,7 +68,7 @@ struct Intersection_options
   double precision = 0;
   PG::Intersection_refinement refinement = PG::Intersection_refinement::sphere_sampling;
   PG::Intersection_paths paths = PG::Intersection_paths::on_the_fly;
-  std::size_t table_entries = 4096;
+  std::size_t table_entries = 1024;
   bool virtual_edges = true, symmetric = false, all_brackets = false, test = false, stats = false;
   unsigned seed = 0;
   std::optional<Pose> pose;
@@ -91,7 +91,8 @@ const std::vector<Option>& options()
      "how: random points in the intersection sphere (the\ndefault), the centres of its covering, or Newton steps"},
     {"--paths", nullptr, "on-the-fly|precomputed",
      "search the paths from each sample (the default), or\nread them from tables built with the surfaces"},
-    {"--table-entries", nullptr, "N", "the most entries of a precomputed list (4096)"},
+    {"--table-entries", nullptr, "N",
+     "the most entries of a precomputed list (1024; the\ntables take 16 N bytes per point of A)"},
     {"--no-virtual", nullptr, nullptr, "paths take no virtual (pruned) edges"},
     {"--symmetric", nullptr, nullptr, "also sample B and bracket it against A's surface"},
     {"--all-brackets", nullptr, nullptr, "every partner of opposite sign, not the first"},
