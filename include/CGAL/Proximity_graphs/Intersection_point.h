@@ -110,10 +110,14 @@ struct Intersection_bracket
 {
   /// the cloud of the two points: 0 for the first, 1 for the second (`symmetric`)
   int cloud = 0;
-  /// the input indices of the sample and of its partner
-  std::size_t sample = 0, partner = 0;
-  /// the other surface's function at the two (raw values)
-  double value_sample = 0, value_partner = 0;
+  /// the input index of the sample
+  std::size_t sample = 0;
+  /// the input index of its partner
+  std::size_t partner = 0;
+  /// the other surface's function at the sample (raw value)
+  double value_sample = 0;
+  /// the other surface's function at the partner (raw value)
+  double value_partner = 0;
 };
 
 /*!
@@ -134,8 +138,10 @@ struct Intersection_statistics
   std::size_t points_in_box = 0;
   /// the samples skipped because \f$ |f_B| > 2 r(A') \f$ there, or f is not defined or outside a boundary
   std::size_t samples_skipped = 0;
-  /// the evaluations of \f$ f_A \f$ and of \f$ f_B \f$
-  std::size_t evaluations_a = 0, evaluations_b = 0;
+  /// the evaluations of \f$ f_A \f$
+  std::size_t evaluations_a = 0;
+  /// the evaluations of \f$ f_B \f$
+  std::size_t evaluations_b = 0;
   /// the brackets found (pairs of cloud points on either side of the other surface)
   std::size_t brackets = 0;
   /// the brackets whose straddling edge is shorter than both values: jumps of f, not crossings
@@ -145,12 +151,16 @@ struct Intersection_statistics
   std::size_t rejected_away = 0;
   /// the approximate points found, each once (`max_points` may write fewer)
   std::size_t approximate_points = 0;
-  /// the precise points written, and the approximate ones for which no point within the precision was found
-  std::size_t precise_points = 0, refinement_failures = 0;
+  /// the precise points found
+  std::size_t precise_points = 0;
+  /// the approximate points for which no point within the precision was found
+  std::size_t refinement_failures = 0;
   /// the points the refinements evaluated (each point: \f$ f_A \f$ and \f$ f_B \f$ once)
   std::size_t refinement_evaluations = 0;
-  /// the samples whose path search took the precomputed table, and those that fell back to a search
-  std::size_t table_hits = 0, table_misses = 0;
+  /// the samples whose partners and paths came from the precomputed table
+  std::size_t table_hits = 0;
+  /// the samples whose table did not reach the bracket radius, treated on the fly
+  std::size_t table_misses = 0;
   /// partners of opposite sign found on the fly to which the graph has no path of at most twice the bracket radius
   std::size_t unreachable_partners = 0;
   /// the vertices settled by the path searches
