@@ -57,7 +57,6 @@ struct Pose
 {
   double q[4] = {1, 0, 0, 0}; // qw qx qy qz
   double t[3] = {0, 0, 0};
-  std::size_t line = 0;       // in --poses
 };
 
 struct Intersection_options
@@ -346,7 +345,6 @@ int run_cloud_intersection(int argc, char** argv)
       } catch(const Cli_error& e) {
         throw Cli_error(display_name(o.poses), rows.line_of(i), std::string(e.what()));
       }
-      poses.back().line = rows.line_of(i);
     }
   } else {
     poses.push_back(o.pose ? *o.pose : Pose());
