@@ -229,20 +229,20 @@ Query run_query(const Intersection_options& o, const Surface& a, const Surface& 
                     .status(q.status)
                     .brackets_output(std::back_inserter(q.brackets))
                     .polylines_output(std::back_inserter(q.polylines));
-  if(o.test) {
-    if(tables != nullptr)
-      q.found = PG::do_point_clouds_intersect(a, b, np.path_tables(*tables).number_of_samples(o.samples).random_seed(o.seed).transformation(t));
-    else
-      q.found = PG::do_point_clouds_intersect(a, b, np.number_of_samples(o.samples).random_seed(o.seed).transformation(t));
-    return q;
-  }
+  // the query with the package's parameters `package` (with or without the tables), then CGAL's
+  const auto query = [&](const auto& package) {
+    const auto all = package.number_of_samples(o.samples).random_seed(o.seed).transformation(t);
+    if(o.test) {
+      q.found = PG::do_point_clouds_intersect(a, b, all);
+    } else {
+      PG::point_cloud_intersection<CGAL::Parallel_tag>(a, b, std::back_inserter(q.points), all);
+      q.found = !q.points.empty();
+    }
+  };
   if(tables != nullptr)
-    PG::point_cloud_intersection<CGAL::Parallel_tag>(
-      a, b, std::back_inserter(q.points), np.path_tables(*tables).number_of_samples(o.samples).random_seed(o.seed).transformation(t));
+    query(np.path_tables(*tables));
   else
-    PG::point_cloud_intersection<CGAL::Parallel_tag>(
-      a, b, std::back_inserter(q.points), np.number_of_samples(o.samples).random_seed(o.seed).transformation(t));
-  q.found = !q.points.empty();
+    query(np);
   return q;
 }
 

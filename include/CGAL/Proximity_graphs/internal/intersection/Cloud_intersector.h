@@ -169,7 +169,9 @@ private:
     double value_low, value_high; // f_O there
     std::size_t sample, partner;
     double value_sample, value_partner;
-    double value_s = 0;           // f_S at the approximate point
+    std::size_t aip = 0;          // the approximate point: the end with the smaller |f_O|
+    double value_o = 0;           // f_O there
+    double value_s = 0;           // f_S there
   };
 
   struct Sample_result
@@ -180,12 +182,8 @@ private:
     std::size_t table_hits = 0, table_misses = 0, unreachable = 0;
   };
 
-  // f_O at x of S's frame: the raw value, NaN where it is not defined or outside a boundary
-  double other_value(const Point_3& x) const
-  {
-    const typename Surface::Evaluation e = o_.evaluate(to_other_.transform(x));
-    return e.inside ? e.raw_value : std::numeric_limits<double>::quiet_NaN();
-  }
+  // f_O at x of S's frame (see signed_value())
+  double other_value(const Point_3& x) const { return signed_value(o_.evaluate(to_other_.transform(x))); }
 
   // Box(S, O) in S's frame: the two boxes (O's mapped into S's frame), each widened by both supports.
   bool common_box()
@@ -286,7 +284,7 @@ private:
       const std::size_t m = l + (h - l) / 2;
       (weight(m) <= target ? l : h) = m;
     }
-    while(l + 1 < end && !(weight(l + 1) > weight(l))) ++l; // rounding at the piece's end
+    // (u rounded up to the piece's total can land on a last position of no weight: step back)
     while(l > begin && !(weight(l + 1) > weight(l))) --l;
     return s_.vertex_at(l);
   }
@@ -401,6 +399,8 @@ private:
     }
     ++out.brackets;
     Found f{low, high, dl, dh, sample, partner, d_sample, d_partner};
+    f.aip = aip;
+    f.value_o = aip == low ? dl : dh;
     f.value_s = s_.surface().evaluate(s_.point(aip)).raw_value;
     ++out.evaluations_s;
     out.found.push_back(f);
@@ -466,8 +466,7 @@ private:
       for(const Found& f : s.found) {
         result.brackets.push_back(Intersection_bracket{cloud_, s_.input_index(f.sample), s_.input_index(f.partner),
                                                        f.value_sample, f.value_partner});
-        const std::size_t aip = std::abs(f.value_low) <= std::abs(f.value_high) ? f.low : f.high;
-        if(seen.insert(aip).second) unique.push_back(f);
+        if(seen.insert(f.aip).second) unique.push_back(f);
       }
     }
     overlapping_ = overlapping_ || 2 * overlapping > processed;
@@ -493,16 +492,13 @@ private:
     }
     for(std::size_t i = 0; i < unique.size(); ++i) {
       const Found& f = unique[i];
-      const bool low = std::abs(f.value_low) <= std::abs(f.value_high);
-      const std::size_t aip = low ? f.low : f.high;
-      const double value_o = low ? f.value_low : f.value_high;
       Intersection_point<Kernel> p;
-      p.point = to_output_.transform(s_.point(aip));
+      p.point = to_output_.transform(s_.point(f.aip));
       p.kind = Intersection_point_kind::approximate;
       p.cloud = cloud_;
-      p.index = s_.input_index(aip);
-      p.value_a = cloud_ == 0 ? f.value_s : value_o;
-      p.value_b = cloud_ == 0 ? value_o : f.value_s;
+      p.index = s_.input_index(f.aip);
+      p.value_a = cloud_ == 0 ? f.value_s : f.value_o;
+      p.value_b = cloud_ == 0 ? f.value_o : f.value_s;
       p.radius = std::sqrt(CGAL::to_double(CGAL::squared_distance(s_.point(f.low), s_.point(f.high))));
       ++st.approximate_points;
       result.points.push_back(p);

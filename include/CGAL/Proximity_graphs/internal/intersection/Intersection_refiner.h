@@ -27,6 +27,15 @@ namespace CGAL {
 namespace Proximity_graphs {
 namespace internal {
 
+// The value of an evaluation that may decide a sign: f (raw, as the surface defines it), NaN where
+// f is not defined or boundary detection puts the location outside the surface (past a rim
+// f-hat is a distance, not a signed value).
+template <class Evaluation>
+double signed_value(const Evaluation& e)
+{
+  return e.inside ? e.raw_value : std::numeric_limits<double>::quiet_NaN();
+}
+
 // A precise intersection point: where it is (in the sampled cloud's frame), both functions there,
 // and the radius of the intersection sphere it was found in.
 template <class Kernel>
@@ -112,8 +121,7 @@ public:
         const typename Surface::Evaluation es = s_.evaluate(x);
         const typename Surface::Evaluation eo = o_.evaluate(to_other_.transform(x));
         ++evaluations;
-        const double fs = es.inside ? es.raw_value : std::numeric_limits<double>::quiet_NaN();
-        const double fo = eo.inside ? eo.raw_value : std::numeric_limits<double>::quiet_NaN();
+        const double fs = signed_value(es), fo = signed_value(eo);
         const double worst = (std::max)(std::abs(fs), std::abs(fo));
         if(std::isnan(worst)) break;
         if(worst < best.worst) best = Best{x, fs, fo, worst};
@@ -170,16 +178,8 @@ private:
     return std::ceil((std::max)(1.0, draws_for_surfels(s, c_)));
   }
 
-  double s_value(const Point_3& x) const
-  {
-    const typename Surface::Evaluation e = s_.evaluate(x);
-    return e.inside ? e.raw_value : std::numeric_limits<double>::quiet_NaN();
-  }
-  double o_value(const Point_3& x) const
-  {
-    const typename Surface::Evaluation e = o_.evaluate(to_other_.transform(x));
-    return e.inside ? e.raw_value : std::numeric_limits<double>::quiet_NaN();
-  }
+  double s_value(const Point_3& x) const { return signed_value(s_.evaluate(x)); }
+  double o_value(const Point_3& x) const { return signed_value(o_.evaluate(to_other_.transform(x))); }
 
   static std::string number(double v)
   {

@@ -50,17 +50,10 @@ public:
     const std::size_t first = out.size();
     // a binary heap of (length, point) kept in this object's buffer, with lazy deletion
     heap_.clear();
-    const auto later = [](const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); };
-    const auto push = [&](double length, std::size_t v) {
-      heap_.emplace_back(length, std::uint32_t(v));
-      std::push_heap(heap_.begin(), heap_.end(), later);
-    };
     reach(source, 0.0, std::uint32_t(0), true);
     push(0.0, source);
     while(!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), later);
-      const auto [length, v] = heap_.back();
-      heap_.pop_back();
+      const auto [length, v] = pop();
       Tentative& t = tentative_[v];
       if(t.settled || length > t.length) continue; // an older, longer entry
       if(out.size() - first == max_entries) return false;
@@ -95,14 +88,11 @@ public:
     heap_.clear();
     const double* goal = graph.at(target);
     const auto remaining = [&](std::size_t v) { return std::sqrt(Cloud_graph::squared_distance(graph.at(v), goal)); };
-    const auto later = [](const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); };
     const double start = remaining(source);
     reach(source, 0.0, std::uint32_t(source), true);
-    heap_.emplace_back(start, std::uint32_t(source));
+    push(start, source);
     while(!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), later);
-      const std::uint32_t v = heap_.back().second;
-      heap_.pop_back();
+      const std::uint32_t v = pop().second;
       ++settled;
       const double length = tentative_[v].length;
       if(v == target) {
@@ -120,8 +110,7 @@ public:
         const double h = remaining(w);
         if(!(h < start) && w != target) return;
         reach(w, length + l, v, false);
-        heap_.emplace_back(h, std::uint32_t(w));
-        std::push_heap(heap_.begin(), heap_.end(), later);
+        push(h, w);
       };
       for(std::size_t k = graph.edges_begin(v); k < graph.edges_end(v); ++k) visit(graph.neighbor(k), graph.length(k));
       if(virtual_edges)
@@ -140,6 +129,22 @@ public:
 
 private:
   typedef std::pair<double, std::uint32_t> Item;
+
+  // the heap of both searches: smallest key first, ties by the lower point, so that the order of
+  // the pops, hence the paths, does not depend on the order of the pushes
+  static bool later(const Item& a, const Item& b) { return a.first > b.first || (a.first == b.first && a.second > b.second); }
+  void push(double key, std::size_t v)
+  {
+    heap_.emplace_back(key, std::uint32_t(v));
+    std::push_heap(heap_.begin(), heap_.end(), later);
+  }
+  Item pop()
+  {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const Item top = heap_.back();
+    heap_.pop_back();
+    return top;
+  }
 
   // what the search knows of a point; valid only in the generation it was stamped with (one
   // record per point, so that a relaxation reads one place)
