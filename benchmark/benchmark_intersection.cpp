@@ -286,17 +286,7 @@ void poses(const std::string& data)
     double chapter_s = 0, exhaustive_s = 0, coverage = 0;
     const int count = 1000;
     for(int pose = 0; pose < count; ++pose) {
-      double q[4], l = 0;
-      for(double& c : q) {
-        c = normal(g);
-        l += c * c;
-      }
-      l = std::sqrt(l);
-      const double w = q[0] / l, x = q[1] / l, y = q[2] / l, z = q[3] / l;
-      const double spread = size / 3;
-      const Transformation t(1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), spread * normal(g),
-                             2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), spread * normal(g),
-                             2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), spread * normal(g));
+      const Transformation t = pg_gen::random_rigid_motion(g, normal, size / 3);
       std::vector<Record> chapter, all;
       double t0 = now();
       PG::point_cloud_intersection(a, a, std::back_inserter(chapter), PG::parameters::random_seed(unsigned(pose)).transformation(t));

@@ -516,16 +516,8 @@ TEST_CASE("a perforated plane: virtual edges bridge the holes without losing cov
       std::vector<Record> out;
       PG::point_cloud_intersection(a, b, std::back_inserter(out),
                                    PG::parameters::use_virtual_edges(with_virtual).random_seed(seed));
-      std::size_t covered = 0;
-      for(int i = 0; i < 1000; ++i) {
-        const Point_3 c(0, -0.95 + 1.9 * i / 999, 0);
-        for(const Record& p : out)
-          if(CGAL::squared_distance(p.point, c) <= 25 * s * s) {
-            ++covered;
-            break;
-          }
-      }
-      coverage[with_virtual].push_back(covered / 1000.0);
+      coverage[with_virtual].push_back(
+        pg_gen::segment_coverage(points_of(out, PG::Intersection_point_kind::approximate), -0.95, 1.9, 25 * s * s));
     }
   double without = 0, with = 0;
   for(std::size_t i = 0; i < coverage[0].size(); ++i) {
@@ -561,16 +553,9 @@ TEST_CASE("a tenfold density change: weighted sampling covers the sparse half", 
     for(bool weighted : {false, true}) {
       std::vector<Record> out;
       PG::point_cloud_intersection(a, b, std::back_inserter(out), PG::parameters::weighted_sampling(weighted).random_seed(seed));
-      std::size_t covered = 0;
-      for(int i = 0; i < 1000; ++i) {
-        const Point_3 c(0, 0.05 + 0.9 * i / 999, 0);
-        for(const Record& p : out)
-          if(CGAL::squared_distance(p.point, c) <= 25 * sparse_spacing * sparse_spacing) {
-            ++covered;
-            break;
-          }
-      }
-      share[weighted] += covered / 10000.0;
+      share[weighted] += pg_gen::segment_coverage(points_of(out, PG::Intersection_point_kind::approximate), 0.05, 0.9,
+                                                  25 * sparse_spacing * sparse_spacing) /
+                         10;
     }
   CHECK(share[1] >= share[0]);
   CHECK(share[1] >= 0.9);
@@ -745,19 +730,8 @@ TEST_CASE("kitten poses: every approximate point within one edge of a sign chang
   std::normal_distribution<double> normal(0, 1);
   std::size_t found = 0;
   for(int pose = 0; pose < 200; ++pose) {
-    // a random rotation (unit quaternion) and a shift of up to a third of the diagonal
-    double q[4];
-    double l = 0;
-    for(double& c : q) {
-      c = normal(g);
-      l += c * c;
-    }
-    l = std::sqrt(l);
-    for(double& c : q) c /= l;
-    const double w = q[0], x = q[1], y = q[2], z = q[3];
-    const Transformation t(1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), size / 3 * normal(g) / 2,
-                           2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), size / 3 * normal(g) / 2,
-                           2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), size / 3 * normal(g) / 2);
+    // a random rotation and a shift of deviation a sixth of the diagonal
+    const Transformation t = pg_gen::random_rigid_motion(g, normal, size / 3 / 2);
     std::vector<Record> out;
     PG::point_cloud_intersection(a, a, std::back_inserter(out), PG::parameters::transformation(t).random_seed(unsigned(pose)));
     if(out.empty()) continue;

@@ -7,11 +7,12 @@
 
 // Measures of the intersection of two point-cloud surfaces against the analytic answer, shared by
 // its tests and its benchmark: the unit spheres about 0 and (d, 0, 0) meet in the circle x = d / 2
-// of radius sqrt(1 - d^2 / 4).
+// of radius sqrt(1 - d^2 / 4); and the random poses of a cloud against itself.
 
 #ifndef PG_TEST_INTERSECTION_MEASURES_H
 #define PG_TEST_INTERSECTION_MEASURES_H
 
+#include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Proximity_graphs/Point_set_surface_3.h>
 
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <random>
 #include <vector>
 
 namespace pg_gen {
@@ -58,6 +60,41 @@ inline double circle_coverage(const std::vector<CGAL::Epick::Point_3>& points, d
       }
   }
   return double(covered) / 1000;
+}
+
+// the share of 1000 points equally spaced on the segment x = z = 0, y in [y0, y0 + span], within
+// squared distance `reach2` of one of `points`
+inline double segment_coverage(const std::vector<CGAL::Epick::Point_3>& points, double y0, double span, double reach2)
+{
+  std::size_t covered = 0;
+  for(int i = 0; i < 1000; ++i) {
+    const CGAL::Epick::Point_3 c(0, y0 + span * i / 999, 0);
+    for(const CGAL::Epick::Point_3& p : points)
+      if(CGAL::squared_distance(p, c) <= reach2) {
+        ++covered;
+        break;
+      }
+  }
+  return double(covered) / 1000;
+}
+
+// A random rigid motion: a uniform rotation (a normalised Gaussian quaternion), then a shift whose
+// coordinates are Gaussian of deviation `shift`, drawn by `normal` (a standard normal distribution,
+// kept by the caller from one motion to the next) from g in that order (z, y, x for the shift).
+inline CGAL::Aff_transformation_3<CGAL::Epick> random_rigid_motion(std::mt19937_64& g, std::normal_distribution<double>& normal,
+                                                                   double shift)
+{
+  double q[4], l = 0;
+  for(double& c : q) {
+    c = normal(g);
+    l += c * c;
+  }
+  l = std::sqrt(l);
+  const double w = q[0] / l, x = q[1] / l, y = q[2] / l, z = q[3] / l;
+  const double tz = shift * normal(g), ty = shift * normal(g), tx = shift * normal(g);
+  return CGAL::Aff_transformation_3<CGAL::Epick>(1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), tx,
+                                                 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), ty,
+                                                 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), tz);
 }
 
 inline double median(std::vector<double> v)
